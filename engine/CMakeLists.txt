@@ -1,0 +1,14 @@
+# engine/ga: the compile-time algebra (header-only) and the reference model (the tests' oracle).
+add_library(versor_ga INTERFACE)
+add_library(versor::ga ALIAS versor_ga)
+target_include_directories(versor_ga INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/ga/include)
+
+add_library(versor_ga_reference STATIC ga/src/reference.cpp)
+add_library(versor::ga_reference ALIAS versor_ga_reference)
+target_include_directories(versor_ga_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ga/include)
+
+# versor::engine: the public face, <versor/cga.hpp>.
+add_library(versor_engine INTERFACE)
+add_library(versor::engine ALIAS versor_engine)
+target_include_directories(versor_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(versor_engine INTERFACE versor_ga)

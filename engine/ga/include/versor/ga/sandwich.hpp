@@ -1,0 +1,244 @@
+// The sandwich V X Ṽ, folded at compile time into the linear map it is.
+//
+// For a fixed versor V the sandwich is linear in X:   (V X Ṽ)_k = Σ_j M_kj(V) x_j,
+// and every matrix entry is a quadratic form in V:    M_kj(V) = Σ_{i ≤ l} w_kjil v_i v_l.
+// The weights w are found at compile time from the Cayley table (v_i x_j ṽ_l + v_l x_j ṽ_i for
+// i < l), entries that cancel structurally vanish (e.g. the e123 part of R v R̃), and the code is:
+// the products v_i v_l that are needed, then the needed entries M_kj, then x ↦ M x. A motor on a
+// point is thus ~30 pair products, the matrix and a 4×5 product — not two general products.
+// Where the two-step form (V X) Ṽ with only the wanted outputs needs fewer operations (small
+// versors on big elements), that form is used instead; the choice is made by counting, at compile
+// time.
+//
+//     Pnt q = p.spin(motor);                 // motor p motor~, a Pnt
+//     auto map = versor_map<Pnt>(motor);     // the 5×5 map once, then
+//     Pnt r = map(p);                        // per point: one small matrix product
+//     auto full = sandwich(motor, p);        // every blade the sandwich can reach
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "versor/ga/linear.hpp"
+#include "versor/ga/multivector.hpp"
+#include "versor/ga/plan.hpp"
+#include "versor/ga/products.hpp"
+
+namespace versor::ga {
+
+// w of blade `out` in v_i x_j ṽ_l + (i ≠ l ? v_l x_j ṽ_i : 0), for blades bi, bj, bl.
+template <Algebra A>
+[[nodiscard]] constexpr double sandwich_weight(Mask bi, Mask bj, Mask bl, Mask out) noexcept {
+  auto triple = [](Mask a, Mask x, Mask b, Mask o) {
+    double w = 0;
+    const BladeSum& ax = A::product(a, x);
+    for (int t = 0; t < ax.count; ++t) w += ax.terms[t].weight * A::product(ax.terms[t].blade, b).weight_of(o);
+    return w * reverse_sign(grade(b));
+  };
+  double w = triple(bi, bj, bl, out);
+  if (bi != bl) w += triple(bl, bj, bi, out);
+  return w;
+}
+
+struct SandwichShape {
+  BladeSet result = 0;
+  int pairs = 0;    // distinct products v_i v_l used
+  int entries = 0;  // non-zero matrix entries M_kj
+  int terms = 0;    // (entry, pair, weight) terms
+};
+
+template <Algebra A, BladeSet SV, BladeSet SX, BladeSet Keep>
+[[nodiscard]] constexpr SandwichShape sandwich_shape() noexcept {
+  constexpr auto lv = blade_list<SV>();
+  constexpr auto lx = blade_list<SX>();
+  SandwichShape s;
+  std::array<bool, 64 * 64> pair_used{};
+  for (Mask out = 0; out < A::blade_count; ++out) {
+    if (!contains(Keep, out)) continue;
+    for (std::size_t j = 0; j < lx.size(); ++j) {
+      bool entry = false;
+      for (std::size_t i = 0; i < lv.size(); ++i)
+        for (std::size_t l = i; l < lv.size(); ++l)
+          if (sandwich_weight<A>(lv[i], lx[j], lv[l], out) != 0) {
+            entry = true;
+            ++s.terms;
+            if (!pair_used[i * 64 + l]) {
+              pair_used[i * 64 + l] = true;
+              ++s.pairs;
+            }
+          }
+      if (entry) {
+        ++s.entries;
+        s.result |= BladeSet{1} << out;
+      }
+    }
+  }
+  return s;
+}
+
+template <Algebra A, BladeSet SV, BladeSet SX, BladeSet Keep>
+struct SandwichPlan {
+  static constexpr SandwichShape shape = sandwich_shape<A, SV, SX, Keep>();
+  static constexpr BladeSet result = shape.result;
+  static constexpr std::size_t outputs = static_cast<std::size_t>(set_size(result));
+  static constexpr std::size_t pairs = static_cast<std::size_t>(shape.pairs);
+  static constexpr std::size_t entries = static_cast<std::size_t>(shape.entries);
+
+  struct PairTerm {
+    int pair = 0;
+    double w = 0;
+  };
+  struct Tables {
+    std::array<int, pairs> pair_i{}, pair_l{};               // v index of each pair
+    std::array<int, entries> entry_j{};                      // x index of each entry
+    std::array<int, entries + 1> entry_offsets{};            // its pair terms
+    std::array<PairTerm, static_cast<std::size_t>(shape.terms)> terms{};
+    std::array<int, outputs + 1> output_offsets{};           // entries of each output
+  };
+  static constexpr Tables tables = [] {
+    constexpr auto lv = blade_list<SV>();
+    constexpr auto lx = blade_list<SX>();
+    constexpr auto lr = blade_list<result>();
+    Tables t{};
+    std::array<int, 64 * 64> pair_of{};
+    for (auto& p : pair_of) p = -1;
+    int np = 0, ne = 0, nt = 0;
+    for (std::size_t k = 0; k < outputs; ++k) {
+      t.output_offsets[k] = ne;
+      for (std::size_t j = 0; j < lx.size(); ++j) {
+        const int first = nt;
+        for (std::size_t i = 0; i < lv.size(); ++i)
+          for (std::size_t l = i; l < lv.size(); ++l) {
+            const double w = sandwich_weight<A>(lv[i], lx[j], lv[l], lr[k]);
+            if (w == 0) continue;
+            int& p = pair_of[i * 64 + l];
+            if (p < 0) {
+              p = np++;
+              t.pair_i[static_cast<std::size_t>(p)] = static_cast<int>(i);
+              t.pair_l[static_cast<std::size_t>(p)] = static_cast<int>(l);
+            }
+            t.terms[static_cast<std::size_t>(nt++)] = {p, w};
+          }
+        if (nt > first) {
+          t.entry_j[static_cast<std::size_t>(ne)] = static_cast<int>(j);
+          t.entry_offsets[static_cast<std::size_t>(ne)] = first;
+          ++ne;
+        }
+      }
+    }
+    t.entry_offsets[entries] = nt;
+    t.output_offsets[outputs] = ne;
+    return t;
+  }();
+
+  // Operation counts of the folded form and of the two-step form (V X) Ṽ.
+  static constexpr int folded_cost = static_cast<int>(pairs) + 2 * shape.terms + 2 * static_cast<int>(entries);
+  using First = ProductPlan<A, Product::geometric, SV, SX>;
+  using Second = ProductPlan<A, Product::geometric, First::result, SV, result>;
+  static constexpr int two_step_cost = 2 * (First::shape.terms + Second::shape.terms);
+};
+
+// The linear map X ↦ V X Ṽ for one versor V: the non-zero entries of its matrix.
+template <class Plan, class In, class Out>
+struct VersorMap {
+  using value_type = typename In::value_type;
+  std::array<value_type, Plan::entries> m{};
+
+  // Out = M · in: one multiply-add per structurally non-zero entry.
+  [[nodiscard]] constexpr Out operator()(const In& x) const noexcept {
+    return Out([&]<std::size_t... K>(std::index_sequence<K...>) {
+      return std::array<value_type, Out::size>{row<K>(x)...};
+    }(std::make_index_sequence<Out::size>{}));
+  }
+
+ private:
+  template <std::size_t K>
+  [[nodiscard]] constexpr value_type row(const In& x) const noexcept {
+    constexpr int begin = Plan::tables.output_offsets[K];
+    constexpr int count = Plan::tables.output_offsets[K + 1] - begin;
+    if constexpr (count == 0) {
+      return value_type(0);
+    } else {
+      return [&]<std::size_t... e>(std::index_sequence<e...>) {
+        return (... + (m[begin + e] * x.c[Plan::tables.entry_j[begin + e]]));
+      }(std::make_index_sequence<static_cast<std::size_t>(count)>{});
+    }
+  }
+};
+
+namespace detail {
+template <class Plan, std::size_t E, class T, std::size_t N>
+[[nodiscard]] constexpr T entry(const std::array<T, N>& p) noexcept {
+  constexpr int begin = Plan::tables.entry_offsets[E];
+  constexpr int count = Plan::tables.entry_offsets[E + 1] - begin;
+  return [&]<std::size_t... t>(std::index_sequence<t...>) {
+    return (... + weighted<Plan::tables.terms[begin + t].w>(p[Plan::tables.terms[begin + t].pair]));
+  }(std::make_index_sequence<static_cast<std::size_t>(count)>{});
+}
+
+template <class Plan, class V>
+[[nodiscard]] constexpr auto versor_matrix(const V& v) noexcept {
+  using T = typename V::value_type;
+  const auto p = [&]<std::size_t... q>(std::index_sequence<q...>) {
+    return std::array<T, Plan::pairs>{(v.c[Plan::tables.pair_i[q]] * v.c[Plan::tables.pair_l[q]])...};
+  }(std::make_index_sequence<Plan::pairs>{});
+  return [&]<std::size_t... e>(std::index_sequence<e...>) {
+    return std::array<T, Plan::entries>{entry<Plan, e>(p)...};
+  }(std::make_index_sequence<Plan::entries>{});
+}
+// V X Ṽ restricted to the blades Keep, by whichever form costs fewer operations.
+template <BladeSet Keep, Multivector V, Multivector X>
+[[nodiscard]] constexpr auto sandwich_keep(const V& v, const X& x) noexcept {
+  check_compatible<V, X>();
+  using A = typename V::algebra;
+  using Plan = SandwichPlan<A, V::blade_set, X::blade_set, Keep>;
+  using Out = rebind<X, Plan::result>;
+  if constexpr (Plan::folded_cost <= Plan::two_step_cost) {
+    return VersorMap<Plan, X, Out>{versor_matrix<Plan>(v)}(x);
+  } else {
+    const auto vx = apply_plan<typename Plan::First>(v.c, x.c);
+    return Out(apply_plan<typename Plan::Second>(vx, (~v).c));
+  }
+}
+}  // namespace detail
+
+// V X Ṽ with every blade it can reach (the general form; V need not be unit).
+template <Multivector V, Multivector X>
+[[nodiscard]] constexpr auto sandwich(const V& v, const X& x) noexcept {
+  return detail::sandwich_keep<~BladeSet{0}>(v, x);
+}
+
+// The map X ↦ V X Ṽ onto X's own type, built once for applying one versor to many elements.
+template <Multivector X, Multivector V>
+[[nodiscard]] constexpr auto versor_map(const V& v) noexcept {
+  check_compatible<V, X>();
+  using Plan = SandwichPlan<typename V::algebra, V::blade_set, X::blade_set, X::blade_set>;
+  return VersorMap<Plan, X, X>{detail::versor_matrix<Plan>(v)};
+}
+
+// Spin (thesis Op::sp): v a ṽ for a unit versor v, in a's type. For a unit versor the blades outside
+// a's type vanish; sandwich() keeps them for anything else.
+template <Multivector X, Multivector V>
+[[nodiscard]] constexpr X spin(const X& a, const V& v) noexcept {
+  return X(detail::sandwich_keep<X::blade_set>(v, a));
+}
+
+// Reflect (thesis Op::re): v â ṽ for a unit versor v (v ṽ = ±1), in a's type. In a unit vector n
+// (n² = 1) this is the reflection −n a n of a vector, the inversion of a point in a unit dual sphere.
+template <Multivector X, Multivector V>
+[[nodiscard]] constexpr X reflect(const X& a, const V& v) noexcept {
+  return X(detail::sandwich_keep<X::blade_set>(v, involute(a)));
+}
+
+template <Algebra A, BladeSet S, class T>
+template <class V>
+constexpr MV<A, S, T> MV<A, S, T>::spin(const V& versor) const noexcept {
+  return ga::spin(*this, versor);
+}
+template <Algebra A, BladeSet S, class T>
+template <class V>
+constexpr MV<A, S, T> MV<A, S, T>::reflect(const V& versor) const noexcept {
+  return ga::reflect(*this, versor);
+}
+
+}  // namespace versor::ga

@@ -1,0 +1,24 @@
+# Tests of the algebra: each file one idea; reference_pairs_N split the all-pairs comparison.
+add_executable(ga_tests
+  cayley_test.cpp conformal_test.cpp result_types_test.cpp laws_test.cpp inverse_test.cpp
+  sandwich_test.cpp algebras_test.cpp reference_selftest.cpp
+  reference_pairs_1.cpp reference_pairs_2.cpp reference_pairs_3.cpp reference_pairs_4.cpp
+  reference_pairs_5.cpp reference_pairs_6.cpp reference_pairs_7.cpp)
+target_link_libraries(ga_tests PRIVATE versor::engine versor::ga_reference GTest::gtest_main)
+# Correctness does not need -O3; -O1 keeps the many instantiations quick to build.
+target_compile_options(ga_tests PRIVATE -O1)
+gtest_discover_tests(ga_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ga_debug_tests debug_checks_test.cpp)
+target_link_libraries(ga_debug_tests PRIVATE versor::engine GTest::gtest_main)
+gtest_discover_tests(ga_debug_tests DISCOVERY_TIMEOUT 60)
+
+# Programs that must not compile, each with the message it must give.
+file(GLOB compile_fail_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(src ${compile_fail_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME compile_fail.${name}
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+      "-DFLAGS=-std=c++20 -I${PROJECT_SOURCE_DIR}/engine/include -I${PROJECT_SOURCE_DIR}/engine/ga/include"
+      -DSRC=${src} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
+endforeach()
