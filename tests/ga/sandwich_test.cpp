@@ -21,14 +21,16 @@ void expect_sandwich_matches_reference(std::mt19937& rng) {
   const auto rv = versor::test::to_reference(v), rx = versor::test::to_reference(x);
   const auto want = ref::geometric(ref::geometric(rv, rx, metric), ref::reverse(rv), metric);
   EXPECT_TRUE(matches_reference(sandwich(v, x), want, 1e-11)) << type_name<V>() << " on " << type_name<X>();
-  // spin keeps x's blades of the full sandwich
-  const X s = x.spin(v);
-  const auto full = sandwich(v, x);
-  for (std::size_t k = 0; k < X::size; ++k) EXPECT_NEAR(s[k], want[X::blades[k]], 1e-11);
-  (void)full;
-  // the batch map agrees
+  // spin keeps x's blades of the full sandwich (the motor-on-point fast path needs a unit motor:
+  // tested below)
+  if constexpr (!versor::ga::detail::is_motor_on_point<X, V>) {
+    const X s = x.spin(v);
+    for (std::size_t k = 0; k < X::size; ++k) EXPECT_NEAR(s[k], want[X::blades[k]], 1e-11);
+  }
+  // the batch map agrees with the reference
   const auto map = versor_map<X>(v);
-  EXPECT_TRUE(near(map(x), s, 1e-11));
+  const X mapped = map(x);
+  for (std::size_t k = 0; k < X::size; ++k) EXPECT_NEAR(mapped[k], want[X::blades[k]], 1e-11);
   // reflect: v x̂ ṽ
   const auto want_reflect = ref::geometric(ref::geometric(rv, ref::involute(rx), metric), ref::reverse(rv), metric);
   const X r = x.reflect(v);
@@ -47,6 +49,37 @@ TEST(Sandwich, MatchesReferenceTripleProduct) {
     expect_sandwich_matches_reference<Dil, Sph>(rng);
     expect_sandwich_matches_reference<Pnt, Pnt>(rng);
     expect_sandwich_matches_reference<Dlp, Lin>(rng);
+  }
+}
+
+// A unit motor: rotation by a random angle about a random axis, then a random translation.
+template <class M>
+M random_unit_motor(std::mt19937& rng) {
+  using R = typename M::value_type;
+  using RotT = versor::ga::rebind<M, versor::ga::cga_sets::Rot>;
+  using TrsT = versor::ga::rebind<M, versor::ga::cga_sets::Trs>;
+  std::uniform_real_distribution<double> u(-1, 1);
+  double b[3] = {u(rng), u(rng), u(rng)};
+  const double n = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]), half = 1.5 * u(rng);
+  const RotT rot(R(std::cos(half)), R(std::sin(half) * b[0] / n), R(std::sin(half) * b[1] / n), R(std::sin(half) * b[2] / n));
+  const TrsT trs(R(1), R(-2 * u(rng)), R(-2 * u(rng)), R(-2 * u(rng)));
+  return M(trs * rot);
+}
+
+// The vectorised motor-on-point path equals the general sandwich for unit motors, on points and on
+// dual spheres (any weight and ni part).
+TEST(Sandwich, MotorOnPointFastPathEqualsGeneralSandwich) {
+  std::mt19937 rng(22);
+  for (int t = 0; t < 200; ++t) {
+    const Mot m = random_unit_motor<Mot>(rng);
+    const Pnt p = random_mv<Pnt>(rng, -3, 3);
+    const auto general = sandwich(m, p);
+    EXPECT_NEAR((general.get<versor::ga::cga_blades::e123noni>()), 0.0, 1e-12);  // unit: nothing outside Pnt
+    EXPECT_TRUE(near(p.spin(m), Pnt(general), 1e-12));
+    const versor::cgaf::Mot mf = random_unit_motor<versor::cgaf::Mot>(rng);
+    const versor::cgaf::Pnt pf = versor::cgaf::point(0.5f, -1.0f, 2.0f);
+    const versor::cgaf::Pnt ff = pf.spin(mf), gf(sandwich(mf, pf));
+    for (std::size_t k = 0; k < Pnt::size; ++k) EXPECT_NEAR(ff[k], gf[k], 1e-4);
   }
 }
 

@@ -21,6 +21,9 @@
 #include <cstdint>
 #include <initializer_list>
 
+// Forces inlining of the small straight-line functions the products expand to.
+#define VERSOR_INLINE [[gnu::always_inline]] inline
+
 namespace versor::ga {
 
 using Mask = std::uint32_t;      // one basis blade: bit i = basis vector i

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "versor/ga/algebras.hpp"
+#include "versor/ga/batch.hpp"
 #include "versor/ga/blade.hpp"
 #include "versor/ga/dual.hpp"
 #include "versor/ga/inverse.hpp"

@@ -29,9 +29,13 @@ namespace versor::ga {
 
 namespace detail {
 // Grade negation m_{a,b}: flip the sign of grades a and b.
+template <int G1, int G2>
+constexpr int grade_negation_sign(int k) noexcept {
+  return (k == G1 || k == G2) ? -1 : 1;
+}
 template <int G1, int G2, Multivector X>
 constexpr X negate_grades(const X& a) noexcept {
-  return detail::map_blades(a, [](int k) { return (k == G1 || k == G2) ? -1 : 1; });
+  return detail::map_blades<grade_negation_sign<G1, G2>>(a);
 }
 
 // The numerator N with A N = scalar, per dimension (Hitzer & Sangwine).

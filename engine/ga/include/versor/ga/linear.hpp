@@ -23,7 +23,7 @@ concept Arithmetic = std::is_arithmetic_v<U>;
 
 namespace detail {
 template <Multivector R, Multivector X, Multivector Y, int SignY>
-constexpr R add(const X& a, const Y& b) noexcept {
+VERSOR_INLINE constexpr R add(const X& a, const Y& b) noexcept {
   R r;
   [&]<std::size_t... K>(std::index_sequence<K...>) {
     ((r.c[K] = a.template get<R::blades[K]>() + (SignY > 0 ? b.template get<R::blades[K]>()
@@ -32,11 +32,12 @@ constexpr R add(const X& a, const Y& b) noexcept {
   }(std::make_index_sequence<R::size>{});
   return r;
 }
-template <Multivector X, class F>
-constexpr X map_blades(const X& a, F sign_of_grade) noexcept {
+// Multiply each coefficient by SignOf(grade of its blade), the signs fixed at compile time.
+template <auto SignOf, Multivector X>
+VERSOR_INLINE constexpr X map_blades(const X& a) noexcept {
   X r;
   [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((r.c[K] = sign_of_grade(grade(X::blades[K])) > 0 ? a.c[K] : -a.c[K]), ...);
+    ((r.c[K] = std::integral_constant<int, SignOf(grade(X::blades[K]))>::value > 0 ? a.c[K] : -a.c[K]), ...);
   }(std::make_index_sequence<X::size>{});
   return r;
 }
@@ -111,8 +112,8 @@ constexpr X& operator*=(X& a, U s) noexcept {
 }
 
 template <Multivector X>
-[[nodiscard]] constexpr X operator~(const X& a) noexcept {
-  return detail::map_blades(a, reverse_sign);
+[[nodiscard]] VERSOR_INLINE constexpr X operator~(const X& a) noexcept {
+  return detail::map_blades<reverse_sign>(a);
 }
 template <Multivector X>
 [[nodiscard]] constexpr X reverse(const X& a) noexcept {
@@ -120,11 +121,11 @@ template <Multivector X>
 }
 template <Multivector X>
 [[nodiscard]] constexpr X involute(const X& a) noexcept {
-  return detail::map_blades(a, involute_sign);
+  return detail::map_blades<involute_sign>(a);
 }
 template <Multivector X>
 [[nodiscard]] constexpr X conjugate(const X& a) noexcept {
-  return detail::map_blades(a, conjugate_sign);
+  return detail::map_blades<conjugate_sign>(a);
 }
 
 // The part of a whose grades are in the bit set G (bit k = grade k).

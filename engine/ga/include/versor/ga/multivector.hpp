@@ -62,11 +62,11 @@ struct MV {
     }(std::make_index_sequence<size>{});
   }
 
-  [[nodiscard]] constexpr T& operator[](std::size_t i) noexcept {
+  [[nodiscard]] VERSOR_INLINE constexpr T& operator[](std::size_t i) noexcept {
     assert(i < size && "versor: coefficient index past the end of the type");
     return c[i];
   }
-  [[nodiscard]] constexpr const T& operator[](std::size_t i) const noexcept {
+  [[nodiscard]] VERSOR_INLINE constexpr const T& operator[](std::size_t i) const noexcept {
     assert(i < size && "versor: coefficient index past the end of the type");
     return c[i];
   }
@@ -86,9 +86,9 @@ struct MV {
 
   // Spin and reflect (thesis Op::sp, Op::re), defined in sandwich.hpp, returning this type.
   template <class V>
-  [[nodiscard]] constexpr MV spin(const V& versor) const noexcept;
+  [[nodiscard]] VERSOR_INLINE constexpr MV spin(const V& versor) const noexcept;
   template <class V>
-  [[nodiscard]] constexpr MV reflect(const V& versor) const noexcept;
+  [[nodiscard]] VERSOR_INLINE constexpr MV reflect(const V& versor) const noexcept;
 
  private:
   template <Mask m, BladeSet S2>

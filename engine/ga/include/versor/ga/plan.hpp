@@ -119,7 +119,7 @@ struct ProductPlan {
 
 // w · x, with the multiplications by ±1 written away.
 template <double W, class T>
-[[nodiscard]] constexpr T weighted(T x) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr T weighted(T x) noexcept {
   if constexpr (W == 1.0) return x;
   else if constexpr (W == -1.0) return -x;
   else return static_cast<T>(W) * x;
@@ -127,7 +127,7 @@ template <double W, class T>
 
 // Output coefficient K of a planned product: a straight-line sum of products.
 template <class Plan, std::size_t K, class T, std::size_t NA, std::size_t NB>
-[[nodiscard]] constexpr T plan_output(const std::array<T, NA>& a, const std::array<T, NB>& b) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr T plan_output(const std::array<T, NA>& a, const std::array<T, NB>& b) noexcept {
   constexpr int begin = Plan::tables.offsets[K];
   constexpr int count = Plan::tables.offsets[K + 1] - begin;
   return [&]<std::size_t... t>(std::index_sequence<t...>) {
@@ -137,7 +137,7 @@ template <class Plan, std::size_t K, class T, std::size_t NA, std::size_t NB>
 }
 
 template <class Plan, class T, std::size_t NA, std::size_t NB>
-[[nodiscard]] constexpr std::array<T, Plan::outputs> apply_plan(const std::array<T, NA>& a,
+[[nodiscard]] VERSOR_INLINE constexpr std::array<T, Plan::outputs> apply_plan(const std::array<T, NA>& a,
                                                                 const std::array<T, NB>& b) noexcept {
   return [&]<std::size_t... K>(std::index_sequence<K...>) {
     return std::array<T, Plan::outputs>{plan_output<Plan, K>(a, b)...};

@@ -29,26 +29,26 @@ template <Product P, Multivector X, Multivector Y>
 using product_t = rebind<X, ProductPlan<typename X::algebra, P, X::blade_set, Y::blade_set>::result>;
 
 template <Product P, Multivector X, Multivector Y>
-[[nodiscard]] constexpr auto product(const X& a, const Y& b) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto product(const X& a, const Y& b) noexcept {
   check_compatible<X, Y>();
   using Plan = ProductPlan<typename X::algebra, P, X::blade_set, Y::blade_set>;
   return product_t<P, X, Y>(apply_plan<Plan>(a.c, b.c));
 }
 
 template <Multivector X, Multivector Y>
-[[nodiscard]] constexpr auto operator*(const X& a, const Y& b) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto operator*(const X& a, const Y& b) noexcept {
   return product<Product::geometric>(a, b);
 }
 template <Multivector X, Multivector Y>
-[[nodiscard]] constexpr auto operator^(const X& a, const Y& b) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto operator^(const X& a, const Y& b) noexcept {
   return product<Product::outer>(a, b);
 }
 template <Multivector X, Multivector Y>
-[[nodiscard]] constexpr auto operator<=(const X& a, const Y& b) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto operator<=(const X& a, const Y& b) noexcept {
   return product<Product::left_contraction>(a, b);
 }
 template <Multivector X, Multivector Y>
-[[nodiscard]] constexpr auto operator%(const X& a, const Y& b) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto operator%(const X& a, const Y& b) noexcept {
   return product<Product::commutator>(a, b);
 }
 

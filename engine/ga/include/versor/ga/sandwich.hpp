@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 
+#include "versor/ga/algebras.hpp"
 #include "versor/ga/linear.hpp"
 #include "versor/ga/multivector.hpp"
 #include "versor/ga/plan.hpp"
@@ -145,7 +146,7 @@ struct VersorMap {
   std::array<value_type, Plan::entries> m{};
 
   // Out = M · in: one multiply-add per structurally non-zero entry.
-  [[nodiscard]] constexpr Out operator()(const In& x) const noexcept {
+  [[nodiscard]] VERSOR_INLINE constexpr Out operator()(const In& x) const noexcept {
     return Out([&]<std::size_t... K>(std::index_sequence<K...>) {
       return std::array<value_type, Out::size>{row<K>(x)...};
     }(std::make_index_sequence<Out::size>{}));
@@ -153,7 +154,7 @@ struct VersorMap {
 
  private:
   template <std::size_t K>
-  [[nodiscard]] constexpr value_type row(const In& x) const noexcept {
+  [[nodiscard]] VERSOR_INLINE constexpr value_type row(const In& x) const noexcept {
     constexpr int begin = Plan::tables.output_offsets[K];
     constexpr int count = Plan::tables.output_offsets[K + 1] - begin;
     if constexpr (count == 0) {
@@ -168,7 +169,7 @@ struct VersorMap {
 
 namespace detail {
 template <class Plan, std::size_t E, class T, std::size_t N>
-[[nodiscard]] constexpr T entry(const std::array<T, N>& p) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr T entry(const std::array<T, N>& p) noexcept {
   constexpr int begin = Plan::tables.entry_offsets[E];
   constexpr int count = Plan::tables.entry_offsets[E + 1] - begin;
   return [&]<std::size_t... t>(std::index_sequence<t...>) {
@@ -177,7 +178,7 @@ template <class Plan, std::size_t E, class T, std::size_t N>
 }
 
 template <class Plan, class V>
-[[nodiscard]] constexpr auto versor_matrix(const V& v) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto versor_matrix(const V& v) noexcept {
   using T = typename V::value_type;
   const auto p = [&]<std::size_t... q>(std::index_sequence<q...>) {
     return std::array<T, Plan::pairs>{(v.c[Plan::tables.pair_i[q]] * v.c[Plan::tables.pair_l[q]])...};
@@ -188,7 +189,7 @@ template <class Plan, class V>
 }
 // V X Ṽ restricted to the blades Keep, by whichever form costs fewer operations.
 template <BladeSet Keep, Multivector V, Multivector X>
-[[nodiscard]] constexpr auto sandwich_keep(const V& v, const X& x) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto sandwich_keep(const V& v, const X& x) noexcept {
   check_compatible<V, X>();
   using A = typename V::algebra;
   using Plan = SandwichPlan<A, V::blade_set, X::blade_set, Keep>;
@@ -200,17 +201,81 @@ template <BladeSet Keep, Multivector V, Multivector X>
     return Out(apply_plan<typename Plan::Second>(vx, (~v).c));
   }
 }
+// A unit motor on a point of the 3D conformal model, factored as M = T R (thesis §4.7). With the
+// rotor part R = s + B (B = b12 e12 + b13 e13 + b23 e23, β = (b23, −b13, b12) so that B⌊x = x × β),
+// the translator T = M R̃ = 1 + τ_i e_i∧ni, τ = s t + t × β + q β (t, q the e_i∞ and e123∞ parts of M),
+// and the translation d = −2τ, a point or dual sphere P = w no + x + h ni goes to
+//     y = R x R̃ = x + 2s (x × β) + 2 ((x × β) × β)          (unit R: s² + |β|² = 1)
+//     M P M̃ = w no + (y − 2wτ) + (h − 2 τ·y + 2w|τ|²) ni,
+// computed three lanes at a time: ~15 vector operations instead of the ~80 scalar ones of the
+// general fold (it assumes M M̃ = 1, as spin does).
+template <Multivector X, Multivector V>
+inline constexpr bool is_motor_on_point =
+    std::is_same_v<typename X::algebra, CGA> && X::blade_set == cga_sets::Pnt && V::blade_set == cga_sets::Mot;
+
+template <class T>
+struct lanes4_of;
+template <>
+struct lanes4_of<double> {
+  typedef double type __attribute__((vector_size(32)));
+};
+template <>
+struct lanes4_of<float> {
+  typedef float type __attribute__((vector_size(16)));
+};
+template <class T>
+using lanes4 = typename lanes4_of<T>::type;
+
+// a × b on the first three lanes
+template <class L>
+[[nodiscard]] VERSOR_INLINE L cross3(L a, L b) noexcept {
+  const L a_yzx = __builtin_shufflevector(a, a, 1, 2, 0, 3), b_zxy = __builtin_shufflevector(b, b, 2, 0, 1, 3);
+  const L a_zxy = __builtin_shufflevector(a, a, 2, 0, 1, 3), b_yzx = __builtin_shufflevector(b, b, 1, 2, 0, 3);
+  return a_yzx * b_zxy - a_zxy * b_yzx;
+}
+template <class T, class L>
+[[nodiscard]] VERSOR_INLINE T dot3(L a, L b) noexcept {
+  const L p = a * b;
+  return p[0] + p[1] + p[2];
+}
+
+template <class L, class T>
+[[nodiscard]] VERSOR_INLINE L load4(const T* from) noexcept {
+  L v;
+  __builtin_memcpy(&v, from, sizeof v);
+  return v;
+}
+
+template <Multivector X, Multivector V>
+[[nodiscard]] VERSOR_INLINE X motor_on_point(const X& p, const V& m) noexcept {
+  using T = typename X::value_type;
+  using L = lanes4<T>;
+  const T s = m.c[0], q = m.c[7], w = p.c[3], h = p.c[4];
+  const L rotor = load4<L>(m.c.data());                      // s b12 b13 b23
+  const L beta = __builtin_shufflevector(rotor, rotor, 3, 2, 1, 0) * L{T(1), T(-1), T(1), T(0)};
+  const L t = load4<L>(m.c.data() + 4);                      // t1 t2 t3 q
+  const L x = load4<L>(p.c.data());                          // x1 x2 x3 w
+  const L wx = cross3(x, beta);
+  const L y = x + (T(2) * s) * wx + T(2) * cross3(wx, beta);
+  const L tau = s * t + cross3(t, beta) + q * beta;
+  const L out = y - (T(2) * w) * tau;
+  X r;
+  __builtin_memcpy(r.c.data(), &out, 3 * sizeof(T));
+  r.c[3] = w;
+  r.c[4] = h - T(2) * dot3<T>(tau, y) + T(2) * w * dot3<T>(tau, tau);
+  return r;
+}
 }  // namespace detail
 
 // V X Ṽ with every blade it can reach (the general form; V need not be unit).
 template <Multivector V, Multivector X>
-[[nodiscard]] constexpr auto sandwich(const V& v, const X& x) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto sandwich(const V& v, const X& x) noexcept {
   return detail::sandwich_keep<~BladeSet{0}>(v, x);
 }
 
 // The map X ↦ V X Ṽ onto X's own type, built once for applying one versor to many elements.
 template <Multivector X, Multivector V>
-[[nodiscard]] constexpr auto versor_map(const V& v) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr auto versor_map(const V& v) noexcept {
   check_compatible<V, X>();
   using Plan = SandwichPlan<typename V::algebra, V::blade_set, X::blade_set, X::blade_set>;
   return VersorMap<Plan, X, X>{detail::versor_matrix<Plan>(v)};
@@ -219,25 +284,26 @@ template <Multivector X, Multivector V>
 // Spin (thesis Op::sp): v a ṽ for a unit versor v, in a's type. For a unit versor the blades outside
 // a's type vanish; sandwich() keeps them for anything else.
 template <Multivector X, Multivector V>
-[[nodiscard]] constexpr X spin(const X& a, const V& v) noexcept {
-  return X(detail::sandwich_keep<X::blade_set>(v, a));
+[[nodiscard]] VERSOR_INLINE constexpr X spin(const X& a, const V& v) noexcept {
+  if constexpr (detail::is_motor_on_point<X, V>) return detail::motor_on_point(a, v);
+  else return X(detail::sandwich_keep<X::blade_set>(v, a));
 }
 
 // Reflect (thesis Op::re): v â ṽ for a unit versor v (v ṽ = ±1), in a's type. In a unit vector n
 // (n² = 1) this is the reflection −n a n of a vector, the inversion of a point in a unit dual sphere.
 template <Multivector X, Multivector V>
-[[nodiscard]] constexpr X reflect(const X& a, const V& v) noexcept {
+[[nodiscard]] VERSOR_INLINE constexpr X reflect(const X& a, const V& v) noexcept {
   return X(detail::sandwich_keep<X::blade_set>(v, involute(a)));
 }
 
 template <Algebra A, BladeSet S, class T>
 template <class V>
-constexpr MV<A, S, T> MV<A, S, T>::spin(const V& versor) const noexcept {
+VERSOR_INLINE constexpr MV<A, S, T> MV<A, S, T>::spin(const V& versor) const noexcept {
   return ga::spin(*this, versor);
 }
 template <Algebra A, BladeSet S, class T>
 template <class V>
-constexpr MV<A, S, T> MV<A, S, T>::reflect(const V& versor) const noexcept {
+VERSOR_INLINE constexpr MV<A, S, T> MV<A, S, T>::reflect(const V& versor) const noexcept {
   return ga::reflect(*this, versor);
 }
 

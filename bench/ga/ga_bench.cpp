@@ -1,0 +1,308 @@
+// Benchmarks of the algebra engine: ns per operation of the specialised products and sandwiches, the
+// same through the reference model, one motor on a million points, and a five-joint chain.
+//
+// Inputs are random values in arrays (not known at compile time), cycled through, so every
+// iteration does the full work. `--summary` prints a table of medians (of 5 repetitions) against the
+// targets of the issue, with the speed-up over the reference model.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+#include <versor/cga.hpp>
+
+#include "versor/ga/reference.hpp"
+
+namespace {
+using namespace versor::cga;
+namespace ref = versor::ga::reference;
+
+constexpr std::size_t kInputs = 1024;  // a power of two, cycled
+constexpr std::size_t kMask = kInputs - 1;
+
+template <class X>
+std::vector<X> random_values(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<X> v(kInputs);
+  for (auto& x : v)
+    for (auto& c : x.c) c = u(rng);
+  return v;
+}
+std::vector<Pnt> random_points(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<Pnt> v(kInputs);
+  for (auto& p : v) p = point(u(rng), u(rng), u(rng));
+  return v;
+}
+// Unit rotors and unit motors: rotation about a random axis, then a random translation.
+Rot unit_rotor(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Biv b(u(rng), u(rng), u(rng));
+  const double n = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  const double half = 0.5 * (3 * u(rng));
+  const double s = std::sin(half) / n;
+  return Rot(std::cos(half), -s * b[0], -s * b[1], -s * b[2]);
+}
+std::vector<Rot> random_rotors(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Rot> v(kInputs);
+  for (auto& r : v) r = unit_rotor(rng);
+  return v;
+}
+std::vector<Mot> random_motors(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-5, 5);
+  std::vector<Mot> v(kInputs);
+  for (auto& m : v) m = Trs(1, -0.5 * u(rng), -0.5 * u(rng), -0.5 * u(rng)) * unit_rotor(rng);
+  return v;
+}
+template <class X>
+std::vector<ref::Multivector> to_reference(const std::vector<X>& xs) {
+  std::vector<ref::Multivector> out;
+  for (const auto& x : xs) {
+    ref::Multivector m;
+    for (std::size_t k = 0; k < X::size; ++k) m.add(X::blades[k], x.c[k]);
+    out.push_back(m);
+  }
+  return out;
+}
+
+// Binary operation over cycled inputs.
+template <class Op, class A, class B>
+void run_binary(benchmark::State& state, const std::vector<A>& a, const std::vector<B>& b, Op op) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto r = op(a[i], b[i]);
+    benchmark::DoNotOptimize(r);
+    i = (i + 1) & kMask;
+  }
+}
+
+// --- specialised ----------------------------------------------------------------------------------
+void BM_PntWedgePnt(benchmark::State& s) {
+  run_binary(s, random_points(1), random_points(2), [](const Pnt& a, const Pnt& b) { return a ^ b; });
+}
+void BM_PntWedgePntWedgePnt(benchmark::State& s) {
+  const auto c = random_points(3);
+  std::size_t i = 0;
+  run_binary(s, random_points(1), random_points(2),
+             [&](const Pnt& a, const Pnt& b) { return a ^ b ^ c[(i++) & kMask]; });
+}
+void BM_ParMulPar(benchmark::State& s) {
+  run_binary(s, random_values<Par>(1), random_values<Par>(2), [](const Par& a, const Par& b) { return a * b; });
+}
+void BM_MotMulMot(benchmark::State& s) {
+  run_binary(s, random_motors(1), random_motors(2), [](const Mot& a, const Mot& b) { return a * b; });
+}
+void BM_RotMulRot(benchmark::State& s) {
+  run_binary(s, random_rotors(1), random_rotors(2), [](const Rot& a, const Rot& b) { return a * b; });
+}
+void BM_RotorOnVector(benchmark::State& s) {
+  run_binary(s, random_rotors(1), random_values<Vec>(2), [](const Rot& r, const Vec& v) { return v.spin(r); });
+}
+void BM_MotorOnPoint(benchmark::State& s) {
+  run_binary(s, random_motors(1), random_points(2), [](const Mot& m, const Pnt& p) { return p.spin(m); });
+}
+
+// --- the same through the reference model ----------------------------------------------------------
+const ref::Metric kMetric = ref::Metric::conformal(3);
+void BM_Reference_PntWedgePnt(benchmark::State& s) {
+  run_binary(s, to_reference(random_points(1)), to_reference(random_points(2)),
+             [](const auto& a, const auto& b) { return ref::outer(a, b, kMetric); });
+}
+void BM_Reference_PntWedgePntWedgePnt(benchmark::State& s) {
+  const auto c = to_reference(random_points(3));
+  std::size_t i = 0;
+  run_binary(s, to_reference(random_points(1)), to_reference(random_points(2)), [&](const auto& a, const auto& b) {
+    return ref::outer(ref::outer(a, b, kMetric), c[(i++) & kMask], kMetric);
+  });
+}
+void BM_Reference_ParMulPar(benchmark::State& s) {
+  run_binary(s, to_reference(random_values<Par>(1)), to_reference(random_values<Par>(2)),
+             [](const auto& a, const auto& b) { return ref::geometric(a, b, kMetric); });
+}
+void BM_Reference_MotMulMot(benchmark::State& s) {
+  run_binary(s, to_reference(random_motors(1)), to_reference(random_motors(2)),
+             [](const auto& a, const auto& b) { return ref::geometric(a, b, kMetric); });
+}
+void BM_Reference_RotMulRot(benchmark::State& s) {
+  run_binary(s, to_reference(random_rotors(1)), to_reference(random_rotors(2)),
+             [](const auto& a, const auto& b) { return ref::geometric(a, b, kMetric); });
+}
+// sandwich in the reference: grade-1 part of R v R̃
+void BM_Reference_RotorOnVector(benchmark::State& s) {
+  run_binary(s, to_reference(random_rotors(1)), to_reference(random_values<Vec>(2)), [](const auto& r, const auto& v) {
+    return ref::grade(ref::geometric(ref::geometric(r, v, kMetric), ref::reverse(r), kMetric), 1);
+  });
+}
+void BM_Reference_MotorOnPoint(benchmark::State& s) {
+  run_binary(s, to_reference(random_motors(1)), to_reference(random_points(2)), [](const auto& m, const auto& p) {
+    return ref::grade(ref::geometric(ref::geometric(m, p, kMetric), ref::reverse(m), kMetric), 1);
+  });
+}
+
+// --- one motor on a million points: structure of arrays, in place ---------------------------------
+constexpr std::size_t kPoints = 1'000'000;
+void BM_MotorOnMillionPoints(benchmark::State& s) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<double> x(kPoints), y(kPoints), z(kPoints);
+  for (std::size_t i = 0; i < kPoints; ++i) x[i] = u(rng), y[i] = u(rng), z[i] = u(rng);
+  const auto motors = random_motors(4);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    versor::ga::transform_points(motors[k++ & kMask], x.data(), y.data(), z.data(), kPoints);
+    benchmark::ClobberMemory();
+  }
+  s.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                                  benchmark::Counter::kInvert);
+}
+
+// --- five joint motors composed and applied to a point (the ga-benchmark kinematic chain) ------------
+// Joint i turns by angle a_i about its axis (alternately e3, e2, e2, e1, e3) at the end of its link
+// (a fixed translator): M = Π_i L_i R_i(a_i), then the end point is M p M̃.
+void BM_FiveJointChain(benchmark::State& s) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  std::vector<std::array<double, 5>> angles(kInputs);
+  for (auto& a : angles)
+    for (auto& x : a) x = angle(rng);
+  const Trs links[5] = {Trs(1, 0, 0, -0.5 * 0.2), Trs(1, -0.5 * 0.3, 0, 0), Trs(1, -0.5 * 0.25, 0, 0),
+                        Trs(1, 0, -0.5 * 0.1, 0), Trs(1, 0, 0, -0.5 * 0.05)};
+  const Biv axes[5] = {Biv(1, 0, 0), Biv(0, -1, 0), Biv(0, -1, 0), Biv(0, 0, 1), Biv(1, 0, 0)};  // e12, e31, e31, e23, e12
+  const Pnt tip = point(0.1, 0, 0);
+  std::size_t i = 0;
+  for (auto _ : s) {
+    const auto& a = angles[i];
+    Mot m(1, 0, 0, 0, 0, 0, 0, 0);
+    for (int j = 0; j < 5; ++j) {
+      const double h = 0.5 * a[static_cast<std::size_t>(j)];
+      const double sn = std::sin(h);
+      const Rot r(std::cos(h), -sn * axes[j][0], -sn * axes[j][1], -sn * axes[j][2]);
+      m = m * (links[j] * r);
+    }
+    const Pnt end = tip.spin(m);
+    benchmark::DoNotOptimize(end);
+    i = (i + 1) & kMask;
+  }
+}
+
+// Reference-model chain, for the speed-up column.
+void BM_Reference_FiveJointChain(benchmark::State& s) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  const auto tip = to_reference(std::vector<Pnt>{point(0.1, 0, 0)})[0];
+  const auto links = to_reference(std::vector<Trs>{Trs(1, 0, 0, -0.1), Trs(1, -0.15, 0, 0), Trs(1, -0.125, 0, 0),
+                                                   Trs(1, 0, -0.05, 0), Trs(1, 0, 0, -0.025)});
+  const versor::ga::Mask planes[5] = {3, 5, 5, 6, 3};
+  for (auto _ : s) {
+    ref::Multivector m(1.0);
+    for (int j = 0; j < 5; ++j) {
+      const double h = 0.5 * angle(rng);
+      ref::Multivector r(std::cos(h));
+      r.add(planes[j], -std::sin(h));
+      m = ref::geometric(m, ref::geometric(links[static_cast<std::size_t>(j)], r, kMetric), kMetric);
+    }
+    auto end = ref::grade(ref::geometric(ref::geometric(m, tip, kMetric), ref::reverse(m), kMetric), 1);
+    benchmark::DoNotOptimize(end);
+  }
+}
+
+#define VERSOR_BENCH(fn) BENCHMARK(fn)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)
+VERSOR_BENCH(BM_PntWedgePnt);
+VERSOR_BENCH(BM_PntWedgePntWedgePnt);
+VERSOR_BENCH(BM_ParMulPar);
+VERSOR_BENCH(BM_MotMulMot);
+VERSOR_BENCH(BM_RotMulRot);
+VERSOR_BENCH(BM_RotorOnVector);
+VERSOR_BENCH(BM_MotorOnPoint);
+VERSOR_BENCH(BM_FiveJointChain);
+VERSOR_BENCH(BM_MotorOnMillionPoints)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_Reference_PntWedgePnt);
+VERSOR_BENCH(BM_Reference_PntWedgePntWedgePnt);
+VERSOR_BENCH(BM_Reference_ParMulPar);
+VERSOR_BENCH(BM_Reference_MotMulMot);
+VERSOR_BENCH(BM_Reference_RotMulRot);
+VERSOR_BENCH(BM_Reference_RotorOnVector);
+VERSOR_BENCH(BM_Reference_MotorOnPoint);
+VERSOR_BENCH(BM_Reference_FiveJointChain);
+
+// Collects the medians while the console reporter prints as usual.
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ns;         // per iteration, real time
+  std::map<std::string, double> median_per_point;  // ns per point of the batch benchmark
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& r : runs) {
+      if (r.aggregate_name != "median") continue;
+      const std::string name = r.run_name.function_name;
+      median_ns[name] = r.GetAdjustedRealTime() * (r.time_unit == benchmark::kMillisecond ? 1e6 : 1.0);
+      if (auto it = r.counters.find("ns_per_point"); it != r.counters.end()) median_per_point[name] = it->second;
+    }
+  }
+};
+
+void print_summary(const SummaryReporter& rep) {
+  struct Row {
+    const char* label;
+    const char* name;
+    double target_ns;  // 0: no target
+  };
+  const Row rows[] = {
+      {"Pnt ^ Pnt", "BM_PntWedgePnt", 0},
+      {"Pnt ^ Pnt ^ Pnt", "BM_PntWedgePntWedgePnt", 0},
+      {"Par * Par", "BM_ParMulPar", 0},
+      {"Mot * Mot", "BM_MotMulMot", 6},
+      {"Rot * Rot", "BM_RotMulRot", 0},
+      {"rotor on vector (R v R~)", "BM_RotorOnVector", 0},
+      {"motor on point (M p M~)", "BM_MotorOnPoint", 6},
+      {"five-joint chain", "BM_FiveJointChain", 250},
+  };
+  auto get = [&](const std::string& n) {
+    auto it = rep.median_ns.find(n);
+    return it == rep.median_ns.end() ? -1.0 : it->second;
+  };
+  std::printf("\nSummary (medians of 5 repetitions, ns per operation, double)\n");
+  std::printf("%-28s %12s %14s %10s %10s %s\n", "operation", "specialised", "reference", "speed-up", "target", "");
+  for (const Row& r : rows) {
+    const double ns = get(r.name), rns = get(std::string("BM_Reference_") + (r.name + 3));
+    const double speedup = rns > 0 && ns > 0 ? rns / ns : 0;
+    char target[32] = "";
+    if (r.target_ns > 0) std::snprintf(target, sizeof target, "<= %.0f", r.target_ns);
+    const bool ok = (r.target_ns == 0 || ns <= r.target_ns) && speedup >= 100;
+    std::printf("%-28s %12.2f %14.1f %9.0fx %10s %s\n", r.label, ns, rns, speedup, target, ok ? "ok" : "MISSED");
+  }
+  if (auto it = rep.median_per_point.find("BM_MotorOnMillionPoints"); it != rep.median_per_point.end()) {
+    const double ns = it->second;
+    std::printf("%-28s %12.3f %14s %10s %10s %s\n", "motor on 1e6 points (/pt)", ns, "", "", "<= 1.2",
+                ns <= 1.2 ? "ok" : "MISSED");
+  }
+  std::printf("(speed-up: reference model time / specialised time; target >= 100x)\n");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool summary = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--summary") == 0) summary = true;
+    else args.push_back(argv[i]);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (summary) print_summary(reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,88 @@
+// One versor applied to many elements: the folded map is built once, then each element costs one
+// small sparse matrix product, over structure-of-arrays storage that the compiler vectorises.
+//
+//     out_k[n] = Σ_j M_kj · in_j[n]           (M = versor_map<X>(V), only its non-zero entries)
+//
+// For Euclidean positions in a conformal model (x, y, z arrays), each point is lifted to
+// up(x) = no + x + ½|x|² ni on the fly (the ½|x|² only when the map needs it), transformed, and
+// projected back by dividing by its weight (the no coefficient); for a motor the weight does not
+// depend on the point and its reciprocal is hoisted out of the loop.
+//
+//     transform_points(motor, xs, ys, zs, n);   // in place, n points
+#pragma once
+
+#include <cstddef>
+
+#include "versor/ga/multivector.hpp"
+#include "versor/ga/sandwich.hpp"
+
+namespace versor::ga {
+
+namespace detail {
+// True when row K of the map reads input J.
+template <class Plan, std::size_t K, int J>
+constexpr bool row_reads() noexcept {
+  for (int e = Plan::tables.output_offsets[K]; e < Plan::tables.output_offsets[K + 1]; ++e)
+    if (Plan::tables.entry_j[static_cast<std::size_t>(e)] == J) return true;
+  return false;
+}
+template <class Plan, std::size_t K>
+constexpr bool row_reads_only(int j) noexcept {
+  for (int e = Plan::tables.output_offsets[K]; e < Plan::tables.output_offsets[K + 1]; ++e)
+    if (Plan::tables.entry_j[static_cast<std::size_t>(e)] != j) return false;
+  return true;
+}
+}  // namespace detail
+
+// Apply the versor V (a unit versor of a 3D conformal model, e.g. a motor, dilator or boost) to n
+// Euclidean points stored as three arrays, in place.
+template <Multivector V>
+void transform_points(const V& v, typename V::value_type* __restrict x, typename V::value_type* __restrict y,
+                      typename V::value_type* __restrict z, std::size_t n) noexcept {
+  using A = typename V::algebra;
+  using T = typename V::value_type;
+  static_assert(A::null_pair && A::dim == 5, "versor: transform_points needs the 3D conformal model");
+  using P = MV<A, set_of({1, 2, 4, 8, 16}), T>;
+  using Plan = SandwichPlan<A, V::blade_set, P::blade_set, P::blade_set>;
+  const auto map = versor_map<P>(v);
+  // M_kj of the map, zero where structurally absent.
+  auto m = [&](int k, int j) -> T {
+    for (int e = Plan::tables.output_offsets[k]; e < Plan::tables.output_offsets[k + 1]; ++e)
+      if (Plan::tables.entry_j[static_cast<std::size_t>(e)] == j) return map.m[static_cast<std::size_t>(e)];
+    return T(0);
+  };
+  T a[4][5];
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 5; ++j) a[k][j] = m(k, j);
+  constexpr bool needs_ni = detail::row_reads<Plan, 0, 4>() || detail::row_reads<Plan, 1, 4>() ||
+                            detail::row_reads<Plan, 2, 4>() || detail::row_reads<Plan, 3, 4>();
+  constexpr bool constant_weight = detail::row_reads_only<Plan, 3>(3);
+  if constexpr (constant_weight) {  // fold 1/weight into the matrix
+    const T w0 = T(1) / a[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j) a[k][j] *= w0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const T px = x[i], py = y[i], pz = z[i];
+    const T h = needs_ni ? T(0.5) * (px * px + py * py + pz * pz) : T(0);
+    T ox = a[0][0] * px + a[0][1] * py + a[0][2] * pz + a[0][3];
+    T oy = a[1][0] * px + a[1][1] * py + a[1][2] * pz + a[1][3];
+    T oz = a[2][0] * px + a[2][1] * py + a[2][2] * pz + a[2][3];
+    if constexpr (needs_ni) {
+      ox += a[0][4] * h;
+      oy += a[1][4] * h;
+      oz += a[2][4] * h;
+    }
+    if constexpr (!constant_weight) {
+      const T inv_w = T(1) / (a[3][0] * px + a[3][1] * py + a[3][2] * pz + a[3][3] + a[3][4] * h);
+      ox *= inv_w;
+      oy *= inv_w;
+      oz *= inv_w;
+    }
+    x[i] = ox;
+    y[i] = oy;
+    z[i] = oz;
+  }
+}
+
+}  // namespace versor::ga
