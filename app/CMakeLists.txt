@@ -1,1 +1,9 @@
+# The `versor` executable. Sub-commands so far: tour (the algebra tour of thesis sections 2–3).
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(versor src/main.cpp src/tour.cpp)
+target_link_libraries(versor PRIVATE versor::engine CLI11::CLI11)
 
+if(VERSOR_BUILD_TESTS)
+  # The tour checks each example against its analytic value and exits 1 if one disagrees.
+  add_test(NAME app.tour COMMAND versor tour)
+endif()
