@@ -7,8 +7,14 @@ add_library(versor_ga_reference STATIC ga/src/reference.cpp)
 add_library(versor::ga_reference ALIAS versor_ga_reference)
 target_include_directories(versor_ga_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ga/include)
 
+# engine/geo: the garden of geometry (header-only).
+add_library(versor_geo INTERFACE)
+add_library(versor::geo ALIAS versor_geo)
+target_include_directories(versor_geo INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/geo/include)
+target_link_libraries(versor_geo INTERFACE versor_ga)
+
 # versor::engine: the public face, <versor/cga.hpp>.
 add_library(versor_engine INTERFACE)
 add_library(versor::engine ALIAS versor_engine)
 target_include_directories(versor_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(versor_engine INTERFACE versor_ga)
+target_link_libraries(versor_engine INTERFACE versor_ga versor_geo)

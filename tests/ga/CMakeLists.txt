@@ -19,6 +19,6 @@ foreach(src ${compile_fail_sources})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME compile_fail.${name}
     COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-      "-DFLAGS=-std=c++20 -I${PROJECT_SOURCE_DIR}/engine/include -I${PROJECT_SOURCE_DIR}/engine/ga/include"
+      "-DFLAGS=-std=c++20 -I${PROJECT_SOURCE_DIR}/engine/include -I${PROJECT_SOURCE_DIR}/engine/ga/include -I${PROJECT_SOURCE_DIR}/engine/geo/include"
       -DSRC=${src} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
 endforeach()

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "versor/ga/ga.hpp"
+#include "versor/geo/geo.hpp"
 
 namespace versor::cga {
 using Real = double;

@@ -9,6 +9,7 @@
 #include "versor/ga/algebras.hpp"
 #include "versor/ga/batch.hpp"
 #include "versor/ga/blade.hpp"
+#include "versor/ga/cga_types.hpp"
 #include "versor/ga/dual.hpp"
 #include "versor/ga/inverse.hpp"
 #include "versor/ga/linear.hpp"

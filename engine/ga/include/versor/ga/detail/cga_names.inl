@@ -6,36 +6,36 @@ template <::versor::ga::BladeSet S>
 using Type = ::versor::ga::MV<Algebra, S, Real>;
 
 // clang-format off
-using Sca = Type<ga::cga_sets::Sca>;  using Scalar = Sca;
-using Vec = Type<ga::cga_sets::Vec>;  using Vector = Vec;
-using Biv = Type<ga::cga_sets::Biv>;  using Bivector = Biv;
-using Tri = Type<ga::cga_sets::Tri>;  using Trivector = Tri;
-using Pnt = Type<ga::cga_sets::Pnt>;  using Point = Pnt;
+using Sca = ga::cga_t::Sca<Real>;  using Scalar = Sca;
+using Vec = ga::cga_t::Vec<Real>;  using Vector = Vec;
+using Biv = ga::cga_t::Biv<Real>;  using Bivector = Biv;
+using Tri = ga::cga_t::Tri<Real>;  using Trivector = Tri;
+using Pnt = ga::cga_t::Pnt<Real>;  using Point = Pnt;
 using Dls = Pnt;                      using DualSphere = Dls;   // same blades as a point
-using Par = Type<ga::cga_sets::Par>;  using PointPair = Par;
-using Cir = Type<ga::cga_sets::Cir>;  using Circle = Cir;
-using Sph = Type<ga::cga_sets::Sph>;  using Sphere = Sph;
-using Flp = Type<ga::cga_sets::Flp>;  using FlatPoint = Flp;
-using Lin = Type<ga::cga_sets::Lin>;  using Line = Lin;
-using Dll = Type<ga::cga_sets::Dll>;  using DualLine = Dll;
-using Pln = Type<ga::cga_sets::Pln>;  using Plane = Pln;
-using Dlp = Type<ga::cga_sets::Dlp>;  using DualPlane = Dlp;
-using Mnk = Type<ga::cga_sets::Mnk>;  using MinkowskiPlane = Mnk;
-using Drv = Type<ga::cga_sets::Drv>;  using DirectionVector = Drv;
-using Drb = Type<ga::cga_sets::Drb>;  using DirectionBivector = Drb;
-using Drt = Type<ga::cga_sets::Drt>;  using DirectionTrivector = Drt;
-using Tnv = Type<ga::cga_sets::Tnv>;  using TangentVector = Tnv;
-using Tnb = Type<ga::cga_sets::Tnb>;  using TangentBivector = Tnb;
-using Tnt = Type<ga::cga_sets::Tnt>;  using TangentTrivector = Tnt;
-using Rot = Type<ga::cga_sets::Rot>;  using Rotor = Rot;
-using Trs = Type<ga::cga_sets::Trs>;  using Translator = Trs;
-using Mot = Type<ga::cga_sets::Mot>;  using Motor = Mot;
-using Dil = Type<ga::cga_sets::Dil>;  using Dilator = Dil;
-using Trv = Type<ga::cga_sets::Trv>;  using Transversor = Trv;
-using Pss = Type<ga::cga_sets::Pss>;  using Pseudoscalar = Pss;
-using Ori = Type<ga::cga_sets::Ori>;  using Origin = Ori;
-using Inf = Type<ga::cga_sets::Inf>;  using Infinity = Inf;
-using Bst = Type<ga::cga_sets::Bst>;  using Boost = Bst;
+using Par = ga::cga_t::Par<Real>;  using PointPair = Par;
+using Cir = ga::cga_t::Cir<Real>;  using Circle = Cir;
+using Sph = ga::cga_t::Sph<Real>;  using Sphere = Sph;
+using Flp = ga::cga_t::Flp<Real>;  using FlatPoint = Flp;
+using Lin = ga::cga_t::Lin<Real>;  using Line = Lin;
+using Dll = ga::cga_t::Dll<Real>;  using DualLine = Dll;
+using Pln = ga::cga_t::Pln<Real>;  using Plane = Pln;
+using Dlp = ga::cga_t::Dlp<Real>;  using DualPlane = Dlp;
+using Mnk = ga::cga_t::Mnk<Real>;  using MinkowskiPlane = Mnk;
+using Drv = ga::cga_t::Drv<Real>;  using DirectionVector = Drv;
+using Drb = ga::cga_t::Drb<Real>;  using DirectionBivector = Drb;
+using Drt = ga::cga_t::Drt<Real>;  using DirectionTrivector = Drt;
+using Tnv = ga::cga_t::Tnv<Real>;  using TangentVector = Tnv;
+using Tnb = ga::cga_t::Tnb<Real>;  using TangentBivector = Tnb;
+using Tnt = ga::cga_t::Tnt<Real>;  using TangentTrivector = Tnt;
+using Rot = ga::cga_t::Rot<Real>;  using Rotor = Rot;
+using Trs = ga::cga_t::Trs<Real>;  using Translator = Trs;
+using Mot = ga::cga_t::Mot<Real>;  using Motor = Mot;
+using Dil = ga::cga_t::Dil<Real>;  using Dilator = Dil;
+using Trv = ga::cga_t::Trv<Real>;  using Transversor = Trv;
+using Pss = ga::cga_t::Pss<Real>;  using Pseudoscalar = Pss;
+using Ori = ga::cga_t::Ori<Real>;  using Origin = Ori;
+using Inf = ga::cga_t::Inf<Real>;  using Infinity = Inf;
+using Bst = ga::cga_t::Bst<Real>;  using Boost = Bst;
 // clang-format on
 
 inline constexpr Real pi = Real(3.14159265358979323846);
@@ -51,10 +51,8 @@ inline constexpr Pss I{Real(1)};
 inline constexpr Tri I3{Real(1)};
 
 // The conformal point of a Euclidean position (thesis Ro::null): no + x + ½|x|² ni.
-[[nodiscard]] constexpr Pnt point(Real x, Real y, Real z) noexcept {
-  return Pnt(x, y, z, Real(1), Real(0.5) * (x * x + y * y + z * z));
-}
-[[nodiscard]] constexpr Pnt point(const Vec& v) noexcept { return point(v[0], v[1], v[2]); }
+[[nodiscard]] constexpr Pnt point(Real x, Real y, Real z) noexcept { return ga::cga_t::point<Real>(x, y, z); }
+[[nodiscard]] constexpr Pnt point(const Vec& v) noexcept { return ga::cga_t::point<Real>(v); }
 
 using ga::conjugate;
 using ga::dual;
