@@ -15,6 +15,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(VERSOR_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
 option(VERSOR_BUILD_TESTS "Build the tests" ON)
 option(VERSOR_BUILD_BENCH "Build the benchmarks" ON)
+set(VERSOR_WITHOUT "" CACHE STRING "Parts to leave out of this build (e.g. audio), for working on one part at a time")
 
 add_compile_options(-Wall -Wextra -Werror)
 if(VERSOR_NATIVE)
@@ -22,6 +23,12 @@ if(VERSOR_NATIVE)
 endif()
 
 add_subdirectory(engine)
+# The server's parts, each present once its work has landed.
+foreach(part audio osc render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
+    add_subdirectory(${part})
+  endif()
+endforeach()
 add_subdirectory(app)
 
 if(VERSOR_BUILD_TESTS)

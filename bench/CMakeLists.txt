@@ -1,2 +1,6 @@
 find_package(benchmark REQUIRED)
-add_subdirectory(ga)
+foreach(part ga geo audio osc render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
+    add_subdirectory(${part})
+  endif()
+endforeach()

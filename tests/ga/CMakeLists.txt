@@ -22,3 +22,10 @@ foreach(src ${compile_fail_sources})
       "-DFLAGS=-std=c++20 -I${PROJECT_SOURCE_DIR}/engine/include -I${PROJECT_SOURCE_DIR}/engine/ga/include -I${PROJECT_SOURCE_DIR}/engine/geo/include"
       -DSRC=${src} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
 endforeach()
+
+# The same sandwich tests built for baseline x86-64 (no AVX), so the scalar forms of the vectorised
+# paths are exercised too.
+add_executable(ga_portable_tests sandwich_test.cpp)
+target_link_libraries(ga_portable_tests PRIVATE versor::engine versor::ga_reference GTest::gtest_main)
+target_compile_options(ga_portable_tests PRIVATE -O1 -march=x86-64 -mtune=generic)
+gtest_discover_tests(ga_portable_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX portable.)

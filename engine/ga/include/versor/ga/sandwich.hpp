@@ -207,12 +207,15 @@ template <BladeSet Keep, Multivector V, Multivector X>
 // and the translation d = −2τ, a point or dual sphere P = w no + x + h ni goes to
 //     y = R x R̃ = x + 2s (x × β) + 2 ((x × β) × β)          (unit R: s² + |β|² = 1)
 //     M P M̃ = w no + (y − 2wτ) + (h − 2 τ·y + 2w|τ|²) ni,
-// computed three lanes at a time: ~15 vector operations instead of the ~80 scalar ones of the
+// computed three lanes at a time where AVX is there: ~15 vector operations instead of the ~80 scalar ones of the
 // general fold (it assumes M M̃ = 1, as spin does).
 template <Multivector X, Multivector V>
 inline constexpr bool is_motor_on_point =
     std::is_same_v<typename X::algebra, CGA> && X::blade_set == cga_sets::Pnt && V::blade_set == cga_sets::Mot;
 
+#if defined(__AVX__)
+// Three lanes at a time; only with AVX (without it GCC would pass 32-byte vectors through memory and
+// warn about the ABI), otherwise the scalar form below computes the same formula.
 template <class T>
 struct lanes4_of;
 template <>
@@ -238,7 +241,6 @@ template <class T, class L>
   const L p = a * b;
   return p[0] + p[1] + p[2];
 }
-
 template <class L, class T>
 [[nodiscard]] VERSOR_INLINE L load4(const T* from) noexcept {
   L v;
@@ -265,6 +267,25 @@ template <Multivector X, Multivector V>
   r.c[4] = h - T(2) * dot3<T>(tau, y) + T(2) * w * dot3<T>(tau, tau);
   return r;
 }
+#else
+template <Multivector X, Multivector V>
+[[nodiscard]] VERSOR_INLINE X motor_on_point(const X& p, const V& m) noexcept {
+  using T = typename X::value_type;
+  const T s = m.c[0], q = m.c[7], w = p.c[3], h = p.c[4];
+  const T b0 = m.c[3], b1 = -m.c[2], b2 = m.c[1];  // β
+  const T t0 = m.c[4], t1 = m.c[5], t2 = m.c[6];
+  const T x0 = p.c[0], x1 = p.c[1], x2 = p.c[2];
+  const T w0 = x1 * b2 - x2 * b1, w1 = x2 * b0 - x0 * b2, w2 = x0 * b1 - x1 * b0;  // x × β
+  const T y0 = x0 + T(2) * (s * w0 + (w1 * b2 - w2 * b1));
+  const T y1 = x1 + T(2) * (s * w1 + (w2 * b0 - w0 * b2));
+  const T y2 = x2 + T(2) * (s * w2 + (w0 * b1 - w1 * b0));
+  const T u0 = s * t0 + (t1 * b2 - t2 * b1) + q * b0;  // τ
+  const T u1 = s * t1 + (t2 * b0 - t0 * b2) + q * b1;
+  const T u2 = s * t2 + (t0 * b1 - t1 * b0) + q * b2;
+  const T ty = u0 * y0 + u1 * y1 + u2 * y2, tt = u0 * u0 + u1 * u1 + u2 * u2;
+  return X(y0 - T(2) * w * u0, y1 - T(2) * w * u1, y2 - T(2) * w * u2, w, h - T(2) * ty + T(2) * w * tt);
+}
+#endif
 }  // namespace detail
 
 // V X Ṽ with every blade it can reach (the general form; V need not be unit).

@@ -1,4 +1,305 @@
-// (placeholder: filled by the geometry-garden work)
+// Gen: versors and their generators (thesis §4.4–4.8, Table 17). Every exponential is exact —
+// `Gen::rot(B) = exp(B)`, `Gen::mot(L) = exp(L)` — and `Gen::log` is its inverse on the principal
+// branch, so `Gen::mot(Gen::log(M)) = M` and `Gen::log(Gen::mot(L)) = L` for |B| < π.
+//
+//     rot(B)      = cos|B| + sin|B| B/|B|                        B a Euclidean bivector, B² = −|B|²
+//     rot(a, θ)   = exp(−θ/2 a I₃)        right-handed turn by θ about the unit axis a (DESIGN.md)
+//     trs(t)      = 1 − ½ t ni            translation by +t;   trs(d) = exp(d) = 1 + d for d ∈ Drv
+//     mot(B + n∞) = cos θ + (sin θ/θ) B + [(sin θ/θ) n∥ + cos θ n⊥] ∞ + (sin θ/θ)(n·a) I₃∞
+//                   with θ = |B|, a = −B I₃ (|a| = θ) the axis, n⊥ = (n·a) a/θ², n∥ = n − n⊥
+//     dil(s)      = exp(½ ln s E) = cosh(½ ln s) + sinh(½ ln s) E      scale by s about the origin
+//     trv(t)      = exp(no ∧ t) = 1 + no ∧ t                            the transversor (boost)
+//     bst(P)      = exp(P) for a point-pair generator P with P² = λ scalar:
+//                   cosh √λ + sinh √λ P/√λ (λ > 0), cos √−λ + sin √−λ P/√−λ (λ < 0), 1 + P (λ = 0)
+//     ratio(a, b) = (1 + b a)/√(2(1 + a·b))                             the rotor taking a to b
+//
+//     using namespace versor::cga;
+//     Mot m = Gen::mot(Dll(0, 0, -0.5 * pi / 2, 0, 0, -0.5));  // a quarter screw about e1... see docs
+//     Dll l = Gen::log(m);                                       // back to the generator
+//     Pnt q = point(1, 0, 0).spin(Gen::trs(Vec(0, 2, 0)));      // point(1, 2, 0)
 #pragma once
 
+#include <cmath>
+#include <optional>
+
 #include "versor/ga/ga.hpp"
+
+namespace versor::geo::Gen {
+
+using namespace ::versor::ga::cga_t;
+namespace cb = ::versor::ga::cga_blades;
+
+namespace detail {
+// sin(x)/x, accurate near 0.
+template <class T>
+[[nodiscard]] T sinc(T x) noexcept {
+  return std::abs(x) < T(1e-4) ? T(1) - x * x / T(6) : std::sin(x) / x;
+}
+// x/sin(x) for 0 ≤ x < π, accurate near 0.
+template <class T>
+[[nodiscard]] T inverse_sinc(T x) noexcept {
+  return std::abs(x) < T(1e-4) ? T(1) + x * x / T(6) : x / std::sin(x);
+}
+// (cos x − sin x / x) / x², accurate near 0 (→ −1/3).
+template <class T>
+[[nodiscard]] T cos_minus_sinc_over_sq(T x) noexcept {
+  const T x2 = x * x;
+  return std::abs(x) < T(1e-2) ? T(-1) / T(3) + x2 / T(30) - x2 * x2 / T(840) : (std::cos(x) - std::sin(x) / x) / x2;
+}
+}  // namespace detail
+
+// --- rotors ---------------------------------------------------------------------------------------
+
+// exp(B) = cos|B| + sin|B| B/|B| for a Euclidean bivector B.
+template <class T>
+[[nodiscard]] Rot<T> rot(const Biv<T>& b) noexcept {
+  const T theta = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  const T s = detail::sinc(theta);
+  return Rot<T>(std::cos(theta), s * b[0], s * b[1], s * b[2]);
+}
+
+// The unit bivector dual to a vector: a I₃ = a3 e12 − a2 e13 + a1 e23.
+template <class T>
+[[nodiscard]] constexpr Biv<T> plane_of(const Vec<T>& a) noexcept {
+  return Biv<T>(a[2], -a[1], a[0]);
+}
+// The axis vector of a bivector: −B I₃, so that plane_of(axis_of(B)) = B.
+template <class T>
+[[nodiscard]] constexpr Vec<T> axis_of(const Biv<T>& b) noexcept {
+  return Vec<T>(b[2], -b[1], b[0]);
+}
+
+// exp(−θ/2 a I₃): a right-handed turn by θ about the unit axis a (a = e3, θ = π/2 takes e1 to e2).
+template <class T>
+[[nodiscard]] Rot<T> rot(const Vec<T>& axis, T angle) noexcept {
+  return rot(T(-0.5) * angle * plane_of(axis));
+}
+
+// log(R): the bivector B with exp(B) = R and |B| ≤ π. For R = −1 (a full turn, no plane) B = π e12.
+template <class T>
+[[nodiscard]] Biv<T> log(const Rot<T>& r) noexcept {
+  const T sn = std::sqrt(r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+  const T theta = std::atan2(sn, r[0]);
+  if (sn == T(0)) return r[0] >= T(0) ? Biv<T>(0, 0, 0) : Biv<T>(T(3.14159265358979323846), 0, 0);
+  const T k = theta / sn;
+  return Biv<T>(k * r[1], k * r[2], k * r[3]);
+}
+
+// --- translators ------------------------------------------------------------------------------------
+
+// 1 − ½ t ni: moves points by +t.
+template <class T>
+[[nodiscard]] constexpr Trs<T> trs(const Vec<T>& t) noexcept {
+  return Trs<T>(T(1), T(-0.5) * t[0], T(-0.5) * t[1], T(-0.5) * t[2]);
+}
+template <class T>
+[[nodiscard]] constexpr Trs<T> trs(T x, T y, T z) noexcept {
+  return trs(Vec<T>(x, y, z));
+}
+// exp(d) = 1 + d for a direction vector d = d_i e_i∧ni (d² = 0).
+template <class T>
+[[nodiscard]] constexpr Trs<T> trs(const Drv<T>& d) noexcept {
+  return Trs<T>(T(1), d[0], d[1], d[2]);
+}
+// log(T) = (T − 1)/⟨T⟩₀ as a direction vector.
+template <class T>
+[[nodiscard]] constexpr Drv<T> log(const Trs<T>& t) noexcept {
+  return Drv<T>(t[1] / t[0], t[2] / t[0], t[3] / t[0]);
+}
+// The translation a translator performs: t = −2 (T − 1)/⟨T⟩₀.
+template <class T>
+[[nodiscard]] constexpr Vec<T> translation(const Trs<T>& t) noexcept {
+  return Vec<T>(T(-2) * t[1] / t[0], T(-2) * t[2] / t[0], T(-2) * t[3] / t[0]);
+}
+
+// --- motors -------------------------------------------------------------------------------------------
+
+// exp(L) for a dual line L = B + n∞ of any pitch (see the header for the formula).
+template <class T>
+[[nodiscard]] Mot<T> mot(const Dll<T>& l) noexcept {
+  const T a0 = l[2], a1 = -l[1], a2 = l[0];  // axis a = −B I₃, |a| = θ
+  const T n0 = l[3], n1 = l[4], n2 = l[5];
+  const T theta2 = a0 * a0 + a1 * a1 + a2 * a2;
+  const T theta = std::sqrt(theta2);
+  const T c = std::cos(theta), s = detail::sinc(theta);
+  const T p = n0 * a0 + n1 * a1 + n2 * a2;  // n·a
+  const T k = detail::cos_minus_sinc_over_sq(theta) * p;  // (cos θ − sin θ/θ) p / θ²
+  return Mot<T>(c, s * l[0], s * l[1], s * l[2], s * n0 + k * a0, s * n1 + k * a1, s * n2 + k * a2, s * p);
+}
+
+// log(M): the dual line L with exp(L) = M, |B| < π (M normalised: M M̃ = 1). For a motor whose rotor part
+// is −1 (a full turn, θ = π) the plane is undefined: the log of −M (the same transformation) is returned.
+template <class T>
+[[nodiscard]] Dll<T> log(const Mot<T>& m) noexcept {
+  T sc = m[0], b12 = m[1], b13 = m[2], b23 = m[3], t0 = m[4], t1 = m[5], t2 = m[6], q = m[7];
+  const T sn = std::sqrt(b12 * b12 + b13 * b13 + b23 * b23);
+  if (sn == T(0) && sc < T(0)) {  // −(translator): use −M
+    sc = -sc, t0 = -t0, t1 = -t1, t2 = -t2, q = -q;
+  }
+  // θ from the rotor part; cos θ = sc and sin θ = sn are already known, so no further trigonometry
+  const T theta = std::atan2(sn, sc);
+  const T norm = std::sqrt(sc * sc + sn * sn);  // 1 for a normalised motor; keeps sc, sn consistent
+  const T c = sc / norm, sn_unit = sn / norm;
+  const T inv_s = theta < T(1e-4) ? T(1) + theta * theta / T(6) : theta / sn_unit;  // θ / sin θ
+  const T B12 = inv_s * b12 / norm, B13 = inv_s * b13 / norm, B23 = inv_s * b23 / norm;
+  const T a0 = B23, a1 = -B13, a2 = B12;
+  const T p = q * inv_s / norm;  // n·a
+  const T theta2 = theta * theta;
+  const T cms = theta < T(1e-2) ? T(-1) / T(3) + theta2 / T(30) - theta2 * theta2 / T(840)
+                                : (c - sn_unit / theta) / theta2;  // (cos θ − sin θ/θ)/θ²
+  const T k = cms * p;
+  t0 /= norm, t1 /= norm, t2 /= norm;
+  return Dll<T>(B12, B13, B23, inv_s * (t0 - k * a0), inv_s * (t1 - k * a1), inv_s * (t2 - k * a2));
+}
+
+// --- dilators -----------------------------------------------------------------------------------------
+
+// exp(λ E) = cosh λ + sinh λ E for a Minkowski-plane generator λ E.
+template <class T>
+[[nodiscard]] Dil<T> dil(const Mnk<T>& g) noexcept {
+  return Dil<T>(std::cosh(g[0]), std::sinh(g[0]));
+}
+// exp(½ ln(s) E): D up(x) D̃ = (1/s) up(s x), a scaling by s > 0 about the origin.
+template <class T>
+[[nodiscard]] Dil<T> dil(T scale) noexcept {
+  return dil(Mnk<T>(T(0.5) * std::log(scale)));
+}
+// The dilator by s about the point c: T D T̃ with T the translation to c.
+template <class T>
+[[nodiscard]] auto dil(const Pnt<T>& center, T scale) noexcept {
+  const T w = -(Inf<T>(1) <= center)[0];
+  const Trs<T> t = trs(Vec<T>(center[0] / w, center[1] / w, center[2] / w));
+  return t * dil(scale) * ~t;
+}
+// log(D) = atanh(⟨D⟩_E / ⟨D⟩₀) E.
+template <class T>
+[[nodiscard]] Mnk<T> log(const Dil<T>& d) noexcept {
+  return Mnk<T>(std::atanh(d[1] / d[0]));
+}
+
+// --- transversors -----------------------------------------------------------------------------------
+
+// exp(no ∧ t) = 1 + no ∧ t; stored on e_i∧no, so the coefficients are −t.
+template <class T>
+[[nodiscard]] constexpr Trv<T> trv(const Vec<T>& t) noexcept {
+  return Trv<T>(T(1), -t[0], -t[1], -t[2]);
+}
+// exp(τ) = 1 + τ for a tangent vector τ (τ² = 0).
+template <class T>
+[[nodiscard]] constexpr Trv<T> trv(const Tnv<T>& tangent) noexcept {
+  return Trv<T>(T(1), tangent[0], tangent[1], tangent[2]);
+}
+template <class T>
+[[nodiscard]] constexpr Tnv<T> log(const Trv<T>& k) noexcept {
+  return Tnv<T>(k[1] / k[0], k[2] / k[0], k[3] / k[0]);
+}
+
+// --- boosts: exponentials of point pairs ---------------------------------------------------------------
+
+// exp(P) for a point-pair generator whose square is a scalar λ (a 2-blade: real λ > 0, imaginary λ < 0,
+// tangent λ = 0).
+template <class T>
+[[nodiscard]] Bst<T> bst(const Par<T>& p) noexcept {
+  const T lambda = ::versor::ga::scalar_part(::versor::ga::scalar_product(p, p));
+  T c, k;
+  if (lambda > T(0)) {
+    const T r = std::sqrt(lambda);
+    c = std::cosh(r);
+    k = r < T(1e-4) ? T(1) + lambda / T(6) : std::sinh(r) / r;
+  } else if (lambda < T(0)) {
+    const T r = std::sqrt(-lambda);
+    c = std::cos(r);
+    k = detail::sinc(r);
+  } else {
+    c = T(1);
+    k = T(1);
+  }
+  return T(c) + k * p;
+}
+
+// log(B) for B = exp(P), P a point-pair blade (the inverse of bst): from the scalar c and the
+// bivector part Q = k P, with Q² = k²λ.
+template <class T>
+[[nodiscard]] Par<T> log(const Bst<T>& b) noexcept {
+  const T c = b[0];
+  const Par<T> q(b);
+  const T q2 = ::versor::ga::scalar_part(::versor::ga::scalar_product(q, q));
+  T k;
+  if (q2 > T(0)) {  // c = cosh r, |Q| = sinh r
+    const T sh = std::sqrt(q2);
+    const T r = std::asinh(sh);
+    k = sh < T(1e-8) ? T(1) : r / sh;
+  } else if (q2 < T(0)) {  // c = cos r, |Q| = sin r
+    const T sn = std::sqrt(-q2);
+    k = detail::inverse_sinc(std::atan2(sn, c));
+  } else {
+    k = T(1) / c;
+  }
+  return k * q;
+}
+
+// --- ratios ---------------------------------------------------------------------------------------------
+
+// The rotor taking unit vector a to unit vector b: (1 + b a)/√(2(1 + a·b)). For opposite vectors (no
+// unique plane) it turns by π in the plane of a and the coordinate axis least aligned with a.
+template <class T>
+[[nodiscard]] Rot<T> ratio(const Vec<T>& a, const Vec<T>& b) noexcept {
+  const T d = (a <= b)[0];
+  if (d > T(-1) + T(1e-12)) {
+    const Rot<T> r = T(1) + (b * a);
+    return r / std::sqrt(T(2) * (T(1) + d));
+  }
+  // a and b opposite: any plane containing a
+  const T ax = std::abs(a[0]), ay = std::abs(a[1]), az = std::abs(a[2]);
+  const Vec<T> other = (ax <= ay && ax <= az) ? Vec<T>(1, 0, 0) : (ay <= az ? Vec<T>(0, 1, 0) : Vec<T>(0, 0, 1));
+  const Biv<T> plane = a ^ other;
+  const T n = std::sqrt(plane[0] * plane[0] + plane[1] * plane[1] + plane[2] * plane[2]);
+  return Rot<T>(T(0), plane[0] / n, plane[1] / n, plane[2] / n);
+}
+// The checked form: nullopt for (nearly) opposite vectors, where the rotor is not unique.
+template <class T>
+[[nodiscard]] std::optional<Rot<T>> ratio_checked(const Vec<T>& a, const Vec<T>& b) noexcept {
+  const T d = (a <= b)[0];
+  if (!(d > T(-1) + T(1e-9))) return std::nullopt;
+  return ratio(a, b);
+}
+
+// The rotor taking rotor a to rotor b (b = R a), and the fraction t of it: exp(t log(b ã)).
+template <class T>
+[[nodiscard]] Rot<T> ratio(const Rot<T>& a, const Rot<T>& b, T t = T(1)) noexcept {
+  const Rot<T> r = b * ~a;
+  return t == T(1) ? r : rot(t * log(r));
+}
+// The motor taking motor a to motor b (b = M a), and the fraction t of it: exp(t log(b ã)).
+template <class T>
+[[nodiscard]] Mot<T> ratio(const Mot<T>& a, const Mot<T>& b, T t = T(1)) noexcept {
+  const Mot<T> m = b * ~a;
+  return t == T(1) ? m : mot(t * log(m));
+}
+// The motor taking unit dual line a to unit dual line b (M a M̃ = b), and the fraction t of it:
+// √(b a⁻¹) = exp(½ log(−b a)), since a⁻¹ = −a for a unit dual line.
+template <class T>
+[[nodiscard]] Mot<T> ratio(const Dll<T>& a, const Dll<T>& b, T t = T(1)) noexcept {
+  const Mot<T> m(T(-1) * (b * a));
+  return mot(T(0.5) * t * log(m));
+}
+// The boost taking dual sphere a to dual sphere b (V a V⁻¹ ∝ b): with both scaled to S² = ±1,
+// V = (1 + b a⁻¹)/√|2(1 + a·b/a²)|. Spheres of opposite kinds (real and imaginary) have no such boost:
+// ratio_checked says so.
+template <class T>
+[[nodiscard]] std::optional<Bst<T>> ratio_checked(const Pnt<T>& a, const Pnt<T>& b) noexcept {
+  const T a2 = (a <= a)[0], b2 = (b <= b)[0];
+  if (a2 == T(0) || b2 == T(0) || (a2 > 0) != (b2 > 0)) return std::nullopt;
+  const Pnt<T> an = a / std::sqrt(std::abs(a2)), bn = b / std::sqrt(std::abs(b2));
+  const T sq = a2 > 0 ? T(1) : T(-1);  // an² = bn² = sq
+  const Bst<T> v = T(1) + (bn * an) / sq;
+  const T n2 = T(2) * (T(1) + (an <= bn)[0] / sq);
+  if (!(std::abs(n2) > T(1e-12))) return std::nullopt;
+  return v / std::sqrt(std::abs(n2));
+}
+template <class T>
+[[nodiscard]] Bst<T> ratio(const Pnt<T>& a, const Pnt<T>& b) noexcept {
+  return ratio_checked(a, b).value_or(Bst<T>(T(1), 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+}
+
+}  // namespace versor::geo::Gen

@@ -72,3 +72,8 @@ using ga::undual;
 using ga::undual_euclidean;
 using ga::unit;
 using ga::versor_map;
+
+// The garden's namespaces (engine/geo), as versor::cga::Gen::mot(...) and so on.
+namespace Gen = ::versor::geo::Gen;
+namespace Op = ::versor::geo::Op;
+namespace Interp = ::versor::geo::Interp;
