@@ -38,8 +38,12 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# Every benchmark program, each printing its summary table.
 bench: build
 	$(BUILD)/bench/ga_bench --summary
+	$(BUILD)/bench/geo_bench
+	@for b in sim_bench audio_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
+	  if [ -n "$$p" ]; then echo "== $$b"; $$p --summary || exit 1; fi; done
 
 demo: build
 	$(BUILD)/app/versor tour

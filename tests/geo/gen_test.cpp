@@ -221,3 +221,24 @@ TEST(Op, MatrixAxisAngleProjectReject) {
   EXPECT_EQ(Op::sign(xy, Biv(-1, 0, 0)), -1);
 }
 }  // namespace
+
+namespace {
+// A general bivector (two commuting blades, e.g. a loxodrome generator) exponentiates exactly.
+TEST(Gen, GeneralBivectorExponential) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 100; ++t) {
+    Par p;
+    for (auto& c : p.c) c = 0.8 * u(rng);
+    EXPECT_FALSE(Gen::is_blade(p));
+    EXPECT_FALSE(Gen::bst_checked(p).has_value());
+    EXPECT_LT(distance(Gen::exp(p), taylor_exp(p)), 1e-9) << p;
+  }
+  const Par blade = point(1, 0, 0) ^ point(0, 1, 0);
+  EXPECT_TRUE(Gen::is_blade(blade));
+  EXPECT_LT(distance(Gen::exp(blade), taylor_exp(blade)), 1e-10);
+  // a loxodrome generator: boost plus rotation (thesis figure 4.10)
+  const Par lox = Par(0.5 * (no ^ e1)) + Par(Biv(0, 0, 0.7)) + Par(0.3 * (e2 ^ ni));
+  EXPECT_LT(distance(Gen::exp(lox), taylor_exp(lox)), 1e-10);
+}
+}  // namespace

@@ -217,6 +217,43 @@ template <class T>
   return T(c) + k * p;
 }
 
+// True when P is (numerically) a 2-blade: P ∧ P = 0 relative to |P|².
+template <class T>
+[[nodiscard]] bool is_blade(const Par<T>& p) noexcept {
+  T big = 0, scale = 0;
+  for (T c : (p ^ p).c) big = std::max(big, std::abs(c));
+  for (T c : p.c) scale = std::max(scale, std::abs(c));
+  return big <= T(1e-9) * scale * scale;
+}
+// bst(P) when P is a 2-blade (a point pair); nullopt otherwise (use exp for a general bivector).
+template <class T>
+[[nodiscard]] std::optional<Bst<T>> bst_checked(const Par<T>& p) noexcept {
+  if (!is_blade(p)) return std::nullopt;
+  return bst(p);
+}
+
+// exp(P) for any bivector P of R^{4,1} (a sum of two commuting blades: Dorst 2016). With P² = α + β
+// (β = ⟨P²⟩₄), P = P₁ + P₂, P₁P₂ = P₂P₁ = ½β, Pᵢ² = λᵢ the roots of λ² − αλ + ¼β² = 0,
+// P₁ = (λ₁P − ½⟨Pβ⟩₂)/(λ₁ − λ₂), P₂ = P − P₁, and exp(P) = exp(P₁) exp(P₂): grades 0, 2 and 4.
+template <class T>
+[[nodiscard]] auto exp(const Par<T>& p) noexcept {
+  const auto p2 = p * p;
+  const T alpha = ::versor::ga::scalar_part(p2);
+  const auto beta = ::versor::ga::grade<4>(p2);
+  const T beta2 = ::versor::ga::scalar_part(::versor::ga::scalar_product(beta, beta));
+  using Even = decltype(bst(p) * bst(p));
+  const T disc = alpha * alpha - beta2;
+  const T root = std::sqrt(std::max(disc, T(0)));
+  const T l1 = T(0.5) * (alpha + root), l2 = T(0.5) * (alpha - root);
+  if (!(root > T(1e-9) * (std::abs(alpha) + std::sqrt(std::abs(beta2)) + T(1e-300)))) {
+    return Even(bst(p));  // a blade (β = 0), or equal roots: one exponential
+  }
+  const Par<T> half_pb(::versor::ga::grade<2>(p * beta));
+  const Par<T> p1 = (l1 * p - T(0.5) * half_pb) / (l1 - l2);
+  const Par<T> p2b = p - p1;
+  return Even(bst(p1) * bst(p2b));
+}
+
 // log(B) for B = exp(P), P a point-pair blade (the inverse of bst): from the scalar c and the
 // bivector part Q = k P, with Q² = k²λ.
 template <class T>
