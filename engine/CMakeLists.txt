@@ -18,3 +18,9 @@ add_library(versor_engine INTERFACE)
 add_library(versor::engine ALIAS versor_engine)
 target_include_directories(versor_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(versor_engine INTERFACE versor_ga versor_geo)
+
+# engine/sim: Frame, Chain, Field and the fluids (header-only).
+add_library(versor_sim INTERFACE)
+add_library(versor::sim ALIAS versor_sim)
+target_include_directories(versor_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+target_link_libraries(versor_sim INTERFACE versor_geo)

@@ -20,6 +20,7 @@
 #include <cstddef>
 
 #include "versor/ga/algebras.hpp"
+#include "versor/ga/lanes.hpp"
 #include "versor/ga/linear.hpp"
 #include "versor/ga/multivector.hpp"
 #include "versor/ga/plan.hpp"
@@ -213,58 +214,24 @@ template <Multivector X, Multivector V>
 inline constexpr bool is_motor_on_point =
     std::is_same_v<typename X::algebra, CGA> && X::blade_set == cga_sets::Pnt && V::blade_set == cga_sets::Mot;
 
-#if defined(__AVX__)
-// Three lanes at a time; only with AVX (without it GCC would pass 32-byte vectors through memory and
-// warn about the ABI), otherwise the scalar form below computes the same formula.
-template <class T>
-struct lanes4_of;
-template <>
-struct lanes4_of<double> {
-  typedef double type __attribute__((vector_size(32)));
-};
-template <>
-struct lanes4_of<float> {
-  typedef float type __attribute__((vector_size(16)));
-};
-template <class T>
-using lanes4 = typename lanes4_of<T>::type;
-
-// a × b on the first three lanes
-template <class L>
-[[nodiscard]] VERSOR_INLINE L cross3(L a, L b) noexcept {
-  const L a_yzx = __builtin_shufflevector(a, a, 1, 2, 0, 3), b_zxy = __builtin_shufflevector(b, b, 2, 0, 1, 3);
-  const L a_zxy = __builtin_shufflevector(a, a, 2, 0, 1, 3), b_yzx = __builtin_shufflevector(b, b, 1, 2, 0, 3);
-  return a_yzx * b_zxy - a_zxy * b_yzx;
-}
-template <class T, class L>
-[[nodiscard]] VERSOR_INLINE T dot3(L a, L b) noexcept {
-  const L p = a * b;
-  return p[0] + p[1] + p[2];
-}
-template <class L, class T>
-[[nodiscard]] VERSOR_INLINE L load4(const T* from) noexcept {
-  L v;
-  __builtin_memcpy(&v, from, sizeof v);
-  return v;
-}
-
+#if VERSOR_LANES
 template <Multivector X, Multivector V>
 [[nodiscard]] VERSOR_INLINE X motor_on_point(const X& p, const V& m) noexcept {
   using T = typename X::value_type;
-  using L = lanes4<T>;
+  using L = lanes::L4<T>;
   const T s = m.c[0], q = m.c[7], w = p.c[3], h = p.c[4];
-  const L rotor = load4<L>(m.c.data());                      // s b12 b13 b23
+  const L rotor = lanes::load<L>(m.c.data());                      // s b12 b13 b23
   const L beta = __builtin_shufflevector(rotor, rotor, 3, 2, 1, 0) * L{T(1), T(-1), T(1), T(0)};
-  const L t = load4<L>(m.c.data() + 4);                      // t1 t2 t3 q
-  const L x = load4<L>(p.c.data());                          // x1 x2 x3 w
-  const L wx = cross3(x, beta);
-  const L y = x + (T(2) * s) * wx + T(2) * cross3(wx, beta);
-  const L tau = s * t + cross3(t, beta) + q * beta;
+  const L t = lanes::load<L>(m.c.data() + 4);                      // t1 t2 t3 q
+  const L x = lanes::load<L>(p.c.data());                          // x1 x2 x3 w
+  const L wx = lanes::cross3(x, beta);
+  const L y = x + (T(2) * s) * wx + T(2) * lanes::cross3(wx, beta);
+  const L tau = s * t + lanes::cross3(t, beta) + q * beta;
   const L out = y - (T(2) * w) * tau;
   X r;
   __builtin_memcpy(r.c.data(), &out, 3 * sizeof(T));
   r.c[3] = w;
-  r.c[4] = h - T(2) * dot3<T>(tau, y) + T(2) * w * dot3<T>(tau, tau);
+  r.c[4] = h - T(2) * lanes::dot3<T>(tau, y) + T(2) * w * lanes::dot3<T>(tau, tau);
   return r;
 }
 #else

@@ -77,3 +77,13 @@ using ga::versor_map;
 namespace Gen = ::versor::geo::Gen;
 namespace Op = ::versor::geo::Op;
 namespace Interp = ::versor::geo::Interp;
+
+// The garden's rounds, flats, tangents, meets and curved spaces (engine/geo), as versor::cga::Round::center(...).
+namespace Round = ::versor::geo::Round;
+namespace Flat = ::versor::geo::Flat;
+namespace Tangent = ::versor::geo::Tangent;
+namespace Spherical = ::versor::geo::Spherical;
+namespace Hyperbolic = ::versor::geo::Hyperbolic;
+using ::versor::geo::meet;
+using ::versor::geo::meet_checked;
+using ::versor::geo::plunge;
