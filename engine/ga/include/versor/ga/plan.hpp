@@ -117,12 +117,15 @@ struct ProductPlan {
   }();
 };
 
-// w · x, with the multiplications by ±1 written away.
-template <double W, class T>
+// w · x for the weight w of term I of a table (a compile-time constant), with the multiplications by
+// ±1 written away. (The weight is read here rather than passed as a `double` template argument, which
+// older compilers, e.g. clang 14, do not accept.)
+template <class Table, int I, class T>
 [[nodiscard]] VERSOR_INLINE constexpr T weighted(T x) noexcept {
-  if constexpr (W == 1.0) return x;
-  else if constexpr (W == -1.0) return -x;
-  else return static_cast<T>(W) * x;
+  constexpr double w = Table::tables.terms[static_cast<std::size_t>(I)].w;
+  if constexpr (w == 1.0) return x;
+  else if constexpr (w == -1.0) return -x;
+  else return static_cast<T>(w) * x;
 }
 
 // Output coefficient K of a planned product: a straight-line sum of products.
@@ -131,8 +134,8 @@ template <class Plan, std::size_t K, class T, std::size_t NA, std::size_t NB>
   constexpr int begin = Plan::tables.offsets[K];
   constexpr int count = Plan::tables.offsets[K + 1] - begin;
   return [&]<std::size_t... t>(std::index_sequence<t...>) {
-    return (... + weighted<Plan::tables.terms[begin + t].w>(a[Plan::tables.terms[begin + t].i] *
-                                                              b[Plan::tables.terms[begin + t].j]));
+    return (... + weighted<Plan, begin + static_cast<int>(t)>(a[Plan::tables.terms[begin + t].i] *
+                                                                b[Plan::tables.terms[begin + t].j]));
   }(std::make_index_sequence<static_cast<std::size_t>(count)>{});
 }
 

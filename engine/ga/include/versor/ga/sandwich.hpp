@@ -174,7 +174,7 @@ template <class Plan, std::size_t E, class T, std::size_t N>
   constexpr int begin = Plan::tables.entry_offsets[E];
   constexpr int count = Plan::tables.entry_offsets[E + 1] - begin;
   return [&]<std::size_t... t>(std::index_sequence<t...>) {
-    return (... + weighted<Plan::tables.terms[begin + t].w>(p[Plan::tables.terms[begin + t].pair]));
+    return (... + weighted<Plan, begin + static_cast<int>(t)>(p[Plan::tables.terms[begin + t].pair]));
   }(std::make_index_sequence<static_cast<std::size_t>(count)>{});
 }
 
