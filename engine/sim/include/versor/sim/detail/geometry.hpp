@@ -1,5 +1,5 @@
-// Small geometric helpers of the simulation classes, written locally so engine/sim does not wait on
-// the garden's Round/Flat/Op (replace by those when they land; the formulas are DESIGN.md's):
+// Small geometric adapters of the simulation classes over the garden (Round::dls, Flat::plane,
+// Round::split_checked), in the Euclidean terms the solvers use:
 //
 //     dual_sphere(c, r)  = up(c) − ½ r² ni                         (S² = r²)
 //     dual_plane(n, p)   = n + (n·p) ni                            the plane x·n = n·p
@@ -16,6 +16,8 @@
 #include <utility>
 
 #include "versor/ga/ga.hpp"
+#include "versor/geo/flat.hpp"
+#include "versor/geo/round.hpp"
 
 namespace versor::sim::detail {
 
@@ -44,14 +46,12 @@ template <class T>
 
 template <class T>
 [[nodiscard]] constexpr cga_t::Pnt<T> dual_sphere(const cga_t::Vec<T>& c, T radius) noexcept {
-  cga_t::Pnt<T> s = cga_t::point(c);
-  s[4] -= T(0.5) * radius * radius;
-  return s;
+  return ::versor::geo::Round::dls(c, radius);
 }
 
 template <class T>
 [[nodiscard]] constexpr cga_t::Dlp<T> dual_plane(const cga_t::Vec<T>& normal, const cga_t::Vec<T>& through) noexcept {
-  return cga_t::Dlp<T>(normal[0], normal[1], normal[2], dot(normal, through));
+  return ::versor::geo::Flat::plane(normal, dot(normal, through));
 }
 
 // The two points of a point pair P with P² > 0, as Euclidean positions; nullopt when P² ≤ tolerance
@@ -61,11 +61,9 @@ template <class T>
                                                                             T tolerance = T(0)) noexcept {
   const T lambda = ::versor::ga::scalar_part(::versor::ga::scalar_product(p, p));
   if (!(lambda > tolerance)) return std::nullopt;
-  const T s = std::sqrt(lambda);
-  const auto d = cga_t::Inf<T>(1) <= p;  // ni ⌋ P, a vector
-  const cga_t::Pnt<T> a((p - s) * d), b((p + s) * d);
-  if (a[3] == T(0) || b[3] == T(0)) return std::nullopt;  // a pair through infinity (a flat point)
-  return std::pair{position(a), position(b)};
+  const auto points = ::versor::geo::Round::split_checked(p);
+  if (!points) return std::nullopt;  // tangent, or a pair through infinity (a flat point)
+  return std::pair{position(points->first), position(points->second)};
 }
 
 // The rotor of a 3×3 rotation matrix q (row-major, q·v is the rotated v).
