@@ -85,6 +85,18 @@ template <BladeSet S>
   return list;
 }
 
+// The position of every blade of s in canonical order (−1 for blades not in s), in one pass.
+template <BladeSet S>
+[[nodiscard]] constexpr std::array<int, 64> index_table() noexcept {
+  std::array<int, 64> index{};
+  for (auto& i : index) i = -1;
+  int n = 0;
+  for (int k = 0; k <= max_dimension; ++k)
+    for (Mask m = 0; m < 64; ++m)
+      if (contains(S, m) && grade(m) == k) index[m] = n++;
+  return index;
+}
+
 // Position of blade m in the canonical order of s, or -1 when m is not in s.
 [[nodiscard]] constexpr int blade_index(BladeSet s, Mask m) noexcept {
   if (!contains(s, m)) return -1;

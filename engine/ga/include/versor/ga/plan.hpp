@@ -95,12 +95,13 @@ struct ProductPlan {
     } t{};
     constexpr auto la = blade_list<SA>();
     constexpr auto lb = blade_list<SB>();
+    constexpr auto index = index_table<result>();
     std::array<int, outputs + 1> cursor{};
     for (std::size_t i = 0; i < la.size(); ++i)  // count per output
       for (std::size_t j = 0; j < lb.size(); ++j) {
         const BladeSum s = blade_product<A, P>(la[i], lb[j]);
         for (int q = 0; q < s.count; ++q)
-          if (contains(Keep, s.terms[q].blade)) ++cursor[static_cast<std::size_t>(blade_index(result, s.terms[q].blade)) + 1];
+          if (contains(Keep, s.terms[q].blade)) ++cursor[static_cast<std::size_t>(index[s.terms[q].blade]) + 1];
       }
     for (std::size_t k = 0; k < outputs; ++k) cursor[k + 1] += cursor[k];
     t.offsets = cursor;
@@ -109,7 +110,7 @@ struct ProductPlan {
         const BladeSum s = blade_product<A, P>(la[i], lb[j]);
         for (int q = 0; q < s.count; ++q)
           if (contains(Keep, s.terms[q].blade)) {
-            const auto k = static_cast<std::size_t>(blade_index(result, s.terms[q].blade));
+            const auto k = static_cast<std::size_t>(index[s.terms[q].blade]);
             t.terms[static_cast<std::size_t>(cursor[k]++)] = {static_cast<int>(i), static_cast<int>(j), s.terms[q].weight};
           }
       }

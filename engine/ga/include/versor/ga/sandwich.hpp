@@ -28,18 +28,23 @@
 
 namespace versor::ga {
 
-// w of blade `out` in v_i x_j ṽ_l + (i ≠ l ? v_l x_j ṽ_i : 0), for blades bi, bj, bl.
+// The blades of v_i x_j ṽ_l + (i ≠ l ? v_l x_j ṽ_i : 0) for basis blades bi, bj, bl: their Euclidean
+// part is fixed by XOR, so at most the four null-plane variants (a BladeSum) occur.
 template <Algebra A>
-[[nodiscard]] constexpr double sandwich_weight(Mask bi, Mask bj, Mask bl, Mask out) noexcept {
-  auto triple = [](Mask a, Mask x, Mask b, Mask o) {
-    double w = 0;
+[[nodiscard]] constexpr BladeSum sandwich_sum(Mask bi, Mask bj, Mask bl) noexcept {
+  BladeSum out;
+  auto triple = [&](Mask a, Mask x, Mask b) {
+    const double rev = reverse_sign(grade(b));
     const BladeSum& ax = A::product(a, x);
-    for (int t = 0; t < ax.count; ++t) w += ax.terms[t].weight * A::product(ax.terms[t].blade, b).weight_of(o);
-    return w * reverse_sign(grade(b));
+    for (int t = 0; t < ax.count; ++t) {
+      const BladeSum& axb = A::product(ax.terms[t].blade, b);
+      for (int u = 0; u < axb.count; ++u) out.add(axb.terms[u].blade, rev * ax.terms[t].weight * axb.terms[u].weight);
+    }
   };
-  double w = triple(bi, bj, bl, out);
-  if (bi != bl) w += triple(bl, bj, bi, out);
-  return w;
+  triple(bi, bj, bl);
+  if (bi != bl) triple(bl, bj, bi);
+  out.prune();
+  return out;
 }
 
 struct SandwichShape {
@@ -49,32 +54,41 @@ struct SandwichShape {
   int terms = 0;    // (entry, pair, weight) terms
 };
 
+// Which outputs, matrix entries (out, j) and pairs (i, l) the sandwich reaches, and terms per entry.
+struct SandwichCounts {
+  std::array<int, 64 * 64> entry_terms{};  // [out * 64 + j]
+  std::array<bool, 64 * 64> pair_used{};   // [i * 64 + l]
+};
 template <Algebra A, BladeSet SV, BladeSet SX, BladeSet Keep>
-[[nodiscard]] constexpr SandwichShape sandwich_shape() noexcept {
+[[nodiscard]] constexpr SandwichCounts sandwich_counts() noexcept {
   constexpr auto lv = blade_list<SV>();
   constexpr auto lx = blade_list<SX>();
-  SandwichShape s;
-  std::array<bool, 64 * 64> pair_used{};
-  for (Mask out = 0; out < A::blade_count; ++out) {
-    if (!contains(Keep, out)) continue;
-    for (std::size_t j = 0; j < lx.size(); ++j) {
-      bool entry = false;
-      for (std::size_t i = 0; i < lv.size(); ++i)
-        for (std::size_t l = i; l < lv.size(); ++l)
-          if (sandwich_weight<A>(lv[i], lx[j], lv[l], out) != 0) {
-            entry = true;
-            ++s.terms;
-            if (!pair_used[i * 64 + l]) {
-              pair_used[i * 64 + l] = true;
-              ++s.pairs;
-            }
+  SandwichCounts c;
+  for (std::size_t j = 0; j < lx.size(); ++j)
+    for (std::size_t i = 0; i < lv.size(); ++i)
+      for (std::size_t l = i; l < lv.size(); ++l) {
+        const BladeSum s = sandwich_sum<A>(lv[i], lx[j], lv[l]);
+        for (int t = 0; t < s.count; ++t)
+          if (contains(Keep, s.terms[t].blade)) {
+            ++c.entry_terms[s.terms[t].blade * 64 + j];
+            c.pair_used[i * 64 + l] = true;
           }
-      if (entry) {
-        ++s.entries;
-        s.result |= BladeSet{1} << out;
       }
-    }
-  }
+  return c;
+}
+
+template <Algebra A, BladeSet SV, BladeSet SX, BladeSet Keep>
+[[nodiscard]] constexpr SandwichShape sandwich_shape() noexcept {
+  const SandwichCounts c = sandwich_counts<A, SV, SX, Keep>();
+  SandwichShape s;
+  for (Mask out = 0; out < 64; ++out)
+    for (std::size_t j = 0; j < 64; ++j)
+      if (const int n = c.entry_terms[out * 64 + j]; n > 0) {
+        s.result |= BladeSet{1} << out;
+        ++s.entries;
+        s.terms += n;
+      }
+  for (bool used : c.pair_used) s.pairs += used ? 1 : 0;
   return s;
 }
 
@@ -97,39 +111,51 @@ struct SandwichPlan {
     std::array<PairTerm, static_cast<std::size_t>(shape.terms)> terms{};
     std::array<int, outputs + 1> output_offsets{};           // entries of each output
   };
+  // Entries ordered by output (canonical order) then j; terms within an entry by (i, l).
   static constexpr Tables tables = [] {
     constexpr auto lv = blade_list<SV>();
     constexpr auto lx = blade_list<SX>();
     constexpr auto lr = blade_list<result>();
+    const SandwichCounts c = sandwich_counts<A, SV, SX, Keep>();
     Tables t{};
     std::array<int, 64 * 64> pair_of{};
-    for (auto& p : pair_of) p = -1;
-    int np = 0, ne = 0, nt = 0;
+    int np = 0;
+    for (std::size_t q = 0; q < 64 * 64; ++q) {
+      pair_of[q] = c.pair_used[q] ? np : -1;
+      if (c.pair_used[q]) {
+        t.pair_i[static_cast<std::size_t>(np)] = static_cast<int>(q / 64);
+        t.pair_l[static_cast<std::size_t>(np)] = static_cast<int>(q % 64);
+        ++np;
+      }
+    }
+    std::array<int, 64 * 64> entry_of{};
+    std::array<int, entries + 1> cursor{};
+    int ne = 0, nt = 0;
     for (std::size_t k = 0; k < outputs; ++k) {
       t.output_offsets[k] = ne;
-      for (std::size_t j = 0; j < lx.size(); ++j) {
-        const int first = nt;
-        for (std::size_t i = 0; i < lv.size(); ++i)
-          for (std::size_t l = i; l < lv.size(); ++l) {
-            const double w = sandwich_weight<A>(lv[i], lx[j], lv[l], lr[k]);
-            if (w == 0) continue;
-            int& p = pair_of[i * 64 + l];
-            if (p < 0) {
-              p = np++;
-              t.pair_i[static_cast<std::size_t>(p)] = static_cast<int>(i);
-              t.pair_l[static_cast<std::size_t>(p)] = static_cast<int>(l);
-            }
-            t.terms[static_cast<std::size_t>(nt++)] = {p, w};
-          }
-        if (nt > first) {
+      for (std::size_t j = 0; j < 64; ++j)
+        if (const int n = c.entry_terms[lr[k] * 64 + j]; n > 0) {
+          entry_of[lr[k] * 64 + j] = ne;
           t.entry_j[static_cast<std::size_t>(ne)] = static_cast<int>(j);
-          t.entry_offsets[static_cast<std::size_t>(ne)] = first;
+          t.entry_offsets[static_cast<std::size_t>(ne)] = nt;
+          cursor[static_cast<std::size_t>(ne)] = nt;
           ++ne;
+          nt += n;
         }
-      }
     }
     t.entry_offsets[entries] = nt;
     t.output_offsets[outputs] = ne;
+    for (std::size_t j = 0; j < lx.size(); ++j)
+      for (std::size_t i = 0; i < lv.size(); ++i)
+        for (std::size_t l = i; l < lv.size(); ++l) {
+          const BladeSum s = sandwich_sum<A>(lv[i], lx[j], lv[l]);
+          for (int u = 0; u < s.count; ++u)
+            if (contains(Keep, s.terms[u].blade)) {
+              const int e = entry_of[s.terms[u].blade * 64 + j];
+              t.terms[static_cast<std::size_t>(cursor[static_cast<std::size_t>(e)]++)] = {pair_of[i * 64 + l],
+                                                                                          s.terms[u].weight};
+            }
+        }
     return t;
   }();
 
