@@ -1,0 +1,14 @@
+# audio/: oscillators, voices, spatialisers (stereo, VBAP, HOA, binaural), the engine, devices, files.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VERSOR_AUDIO_DEPS REQUIRED IMPORTED_TARGET sndfile fftw3f libmysofa portaudio-2.0)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# DSP units are header-only (one per header); the set-up heavy parts and the library glue are here.
+add_library(versor_audio STATIC
+  src/rt_guard.cpp src/engine.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp
+  src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp)
+add_library(versor::audio ALIAS versor_audio)
+target_include_directories(versor_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(versor_audio PUBLIC PkgConfig::VERSOR_AUDIO_DEPS Threads::Threads
+  PRIVATE tomlplusplus::tomlplusplus)

@@ -1,0 +1,96 @@
+// ADSR envelope with a gate, piecewise linear, timed in whole samples:
+//   gate on  → attack from the current level to 1 over A·(1 - level) samples, then decay to S over
+//              D samples, then hold S;
+//   gate off → release from the current level to 0 over R samples, then idle.
+// Each segment is start + (end - start) · k / L at its k-th sample, so it lands exactly on time.
+//
+//   versor::audio::Adsr env;
+//   env.Init(48000.0f);
+//   env.SetTimes(0.01f, 0.1f, 0.7f, 0.3f);   // A, D (s), S (level), R (s)
+//   env.Gate(true);
+//   float e = env.Process();
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace versor::audio {
+
+class Adsr {
+ public:
+  enum class Stage : std::uint8_t { idle, attack, decay, sustain, release };
+
+  void Init(float sample_rate) noexcept {
+    sample_rate_ = sample_rate;
+    stage_ = Stage::idle;
+    level_ = 0.0f;
+    SetTimes(0.005f, 0.05f, 1.0f, 0.05f);
+  }
+  void SetTimes(float attack_s, float decay_s, float sustain, float release_s) noexcept {
+    attack_ = Samples(attack_s);
+    decay_ = Samples(decay_s);
+    sustain_ = std::clamp(sustain, 0.0f, 1.0f);
+    release_ = Samples(release_s);
+  }
+  void Gate(bool on) noexcept {
+    if (on) {
+      const int len = static_cast<int>(std::lround(attack_ * (1.0f - level_)));
+      Begin(Stage::attack, 1.0f, len);
+    } else if (stage_ != Stage::idle) {
+      Begin(Stage::release, 0.0f, release_);
+    }
+  }
+  [[nodiscard]] float Process() noexcept {
+    if (left_ > 0) {
+      --left_;
+      level_ = left_ == 0 ? end_ : start_ + (end_ - start_) * static_cast<float>(length_ - left_) /
+                                                static_cast<float>(length_);
+      if (left_ == 0) Next();
+    }
+    return level_;
+  }
+  // n samples into out; a held sustain or idle is filled without per-sample work.
+  void ProcessBlock(float* out, int n) noexcept {
+    int i = 0;
+    while (i < n) {
+      if (left_ == 0 && (stage_ == Stage::sustain || stage_ == Stage::idle)) {
+        std::fill(out + i, out + n, level_);
+        return;
+      }
+      out[i++] = Process();
+    }
+  }
+  [[nodiscard]] bool steady() const noexcept {
+    return left_ == 0 && (stage_ == Stage::sustain || stage_ == Stage::idle);
+  }
+  [[nodiscard]] Stage stage() const noexcept { return stage_; }
+  [[nodiscard]] bool active() const noexcept { return stage_ != Stage::idle; }
+  [[nodiscard]] float level() const noexcept { return level_; }
+
+ private:
+  int Samples(float s) const noexcept {
+    return s <= 0.0f ? 0 : static_cast<int>(std::lround(s * sample_rate_));
+  }
+  void Begin(Stage s, float end, int len) noexcept {
+    stage_ = s;
+    start_ = level_;
+    end_ = end;
+    length_ = left_ = len;
+    if (len == 0) { level_ = end; Next(); }
+  }
+  // The segment just ended: move to the next stage (zero-length stages are passed at once).
+  void Next() noexcept {
+    if (left_ > 0) return;
+    switch (stage_) {
+      case Stage::attack: Begin(Stage::decay, sustain_, decay_); break;
+      case Stage::decay: stage_ = Stage::sustain; level_ = sustain_; break;
+      case Stage::release: stage_ = Stage::idle; level_ = 0.0f; break;
+      default: break;
+    }
+  }
+  float sample_rate_ = 48000.0f, sustain_ = 1.0f, level_ = 0.0f, start_ = 0.0f, end_ = 0.0f;
+  int attack_ = 0, decay_ = 0, release_ = 0, length_ = 0, left_ = 0;
+  Stage stage_ = Stage::idle;
+};
+
+}  // namespace versor::audio

@@ -1,0 +1,113 @@
+// The audio graph: voices from a pool → per-source distance gain, propagation delay (Doppler) and
+// optional air low-pass → spatialiser gains ramped per sample → bus → spatialiser finish → output.
+// One process() call is one audio callback (live) or one block of the offline loop; it never
+// allocates, locks, logs or calls the system (AudioCallbackScope marks it for the test hook).
+//
+// Positions come from the newest VoiceFrame snapshot and are interpolated over time: on a new
+// snapshot a source's path becomes the segment from where it is now to the snapshot's position at
+// the snapshot's time, so gains and delays glide. Per block end:
+//   d = |p|,  u = p/d,  g_c = spatialiser(u)_c · law(d),  τ = d / (c + v·u) · fs
+// (τ = d/(c + ḋ) is the retarded-time delay of a source receding at ḋ, so the heard frequency is
+// f / (1 + ḋ/c), the moving-source Doppler formula). Commands are applied at their exact sample:
+// the block is split at each command's time.
+//
+//   versor::audio::Engine engine({.sample_rate = 48000, .block_size = 128, .max_voices = 256},
+//                                std::make_unique<versor::audio::StereoPanner>());
+//   auto& q = engine.command_queue(0);
+//   q.try_enqueue(versor::audio::Command::voice_on(1, 0, {.frequency = 440}, {0, 0, -2}));
+//   engine.process(outputs, 128);                         // outputs: 2 planar float*
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <versor/audio/commands.hpp>
+#include <versor/audio/delay_line.hpp>
+#include <versor/audio/distance.hpp>
+#include <versor/audio/emission.hpp>
+#include <versor/audio/meters.hpp>
+#include <versor/audio/snapshot.hpp>
+#include <versor/audio/spatialiser.hpp>
+#include <versor/audio/voice_pool.hpp>
+
+namespace versor::audio {
+
+struct EngineConfig {
+  float sample_rate = 48000.0f;   // 44100, 48000, 88200 or 96000
+  int block_size = 128;           // a power of two, 16 … 2048
+  int max_voices = 256;
+  int max_sources = 4096;         // source ids are 0 … max_sources-1
+  float max_delay_s = 0.3f;       // longest propagation delay (≈ 100 m)
+  DistanceModel distance{};
+  bool propagation_delay = true;  // delay (and so Doppler) by distance
+  bool retarded_sines = true;     // sine voices evaluated at retarded time rather than through a delay line
+  float speed_of_sound = 343.0f;
+  int command_queues = 2;
+  int command_queue_capacity = 4096;
+};
+
+// Throws std::invalid_argument with one clear message for an unsupported rate or block size.
+void validate(const EngineConfig& config);
+
+class Engine {
+ public:
+  Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatialiser);
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // The audio callback: frames ≤ block_size, out has output_channels() planar buffers.
+  void process(float* const* out, int frames) noexcept;
+
+  [[nodiscard]] CommandQueue& command_queue(int i) noexcept { return *queues_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] SnapshotChannel& snapshots() noexcept { return snapshots_; }
+  [[nodiscard]] Meters& meters() noexcept { return meters_; }
+  [[nodiscard]] std::int64_t now() const noexcept { return clock_.load(std::memory_order_acquire); }
+  [[nodiscard]] int output_channels() const noexcept { return spatialiser_->output_channels(); }
+  [[nodiscard]] int bus_channels() const noexcept { return spatialiser_->bus_channels(); }
+  [[nodiscard]] const EngineConfig& config() const noexcept { return config_; }
+  [[nodiscard]] Spatialiser& spatialiser() noexcept { return *spatialiser_; }
+  [[nodiscard]] int active_voices() const noexcept { return active_count_; }
+
+ private:
+  struct Track {             // per source id
+    Vec3 from{}, to{}, velocity{};  // ADM axes
+    std::int64_t t_from = 0, t_to = 0;
+    int voice = -1;
+    bool known = false;
+    [[nodiscard]] Vec3 at(std::int64_t t) const noexcept;
+  };
+  struct Slot {              // per pool voice
+    std::uint32_t id = 0;
+    DelayLine delay;          // the general path
+    EmissionHistory emitted;  // sine voices: evaluated at retarded time instead (emission.hpp)
+    float tau = 0, air_state = 0, spread = 0;
+    int hint = 0, tail = 0;
+    bool fresh = true, air = false, releasing = false, retarded = false;
+  };
+
+  void take_snapshot() noexcept;
+  void apply(const Command& c) noexcept;
+  void render(int offset, int n) noexcept;
+  void retire(int active_index) noexcept;
+
+  EngineConfig config_;
+  std::unique_ptr<Spatialiser> spatialiser_;
+  VoicePool pool_;
+  std::vector<Slot> slots_;
+  std::vector<Track> tracks_;
+  std::vector<int> active_;
+  int active_count_ = 0;
+  std::vector<float> gains_prev_, gains_next_;  // voices × bus, bus
+  std::vector<float> bus_storage_, mono_, delayed_;
+  std::vector<float*> bus_, bus_at_;
+  std::vector<std::unique_ptr<CommandQueue>> queues_;
+  SnapshotChannel snapshots_;
+  Meters meters_;
+  std::atomic<std::int64_t> clock_{0};
+  std::int64_t now_ = 0;
+  float max_delay_samples_ = 0;
+  int tail_samples_ = 0;
+};
+
+}  // namespace versor::audio

@@ -1,0 +1,57 @@
+// Two-operator FM (phase modulation, Chowning): y = sin(2π φc + I sin(2π φm)), fm = ratio · fc.
+// Its spectrum has lines at fc + k fm with amplitudes J_k(I) (Bessel functions of the first kind).
+//
+//   versor::audio::Fm2 fm;
+//   fm.Init(48000.0f);
+//   fm.SetFrequency(220.0f); fm.SetRatio(2.0f); fm.SetIndex(1.5f);
+//   float x = fm.Process();
+#pragma once
+#include <cmath>
+
+#include <versor/audio/gain.hpp>
+
+namespace versor::audio {
+
+class Fm2 {
+ public:
+  void Init(float sample_rate) noexcept {
+    sample_rate_ = sample_rate;
+    carrier_ = modulator_ = 0.0;
+    SetFrequency(440.0f);
+  }
+  void SetFrequency(float hz) noexcept { hz_ = hz; }
+  void SetRatio(float r) noexcept { ratio_ = r; }
+  void SetIndex(float i) noexcept { index_ = i; }
+  [[nodiscard]] float frequency() const noexcept { return hz_; }
+
+  [[nodiscard]] float Process() noexcept {
+    const float y = sin_turns(static_cast<float>(carrier_) +
+                              index_ / kTwoPi * sin_turns(static_cast<float>(modulator_)));
+    Step(hz_ / sample_rate_);
+    return y;
+  }
+  // A block with the carrier frequency moving linearly to hz_end.
+  void ProcessBlock(float* out, int n, float hz_end) noexcept {
+    float inc = hz_ / sample_rate_;
+    const float dinc = n > 0 ? (hz_end - hz_) / sample_rate_ / static_cast<float>(n) : 0.0f;
+    for (int i = 0; i < n; ++i) {
+      out[i] = sin_turns(static_cast<float>(carrier_) +
+                         index_ / kTwoPi * sin_turns(static_cast<float>(modulator_)));
+      Step(inc);
+      inc += dinc;
+    }
+    hz_ = hz_end;
+  }
+
+ private:
+  void Step(float inc) noexcept {
+    carrier_ += inc;
+    carrier_ -= std::floor(carrier_);
+    modulator_ += inc * ratio_;
+    modulator_ -= std::floor(modulator_);
+  }
+  float sample_rate_ = 48000.0f, hz_ = 440.0f, ratio_ = 1.0f, index_ = 0.0f;
+  double carrier_ = 0.0, modulator_ = 0.0;
+};
+
+}  // namespace versor::audio

@@ -1,0 +1,124 @@
+// Band-limited oscillators: sine, saw, square, triangle, phase φ in turns, φ[n+1] = φ[n] + f/fs.
+//
+// Saw and square subtract the 2-point PolyBLEP residual at each jump (height h, τ = distance to
+// the jump in samples): h/2 · (1+τ)² before it, -h/2 · (1-τ)² after it (Välimäki & Huovilainen).
+// The triangle 1 - 4|φ - ½| adds its integral, the PolyBLAMP residual s·(1-|τ|)³/6, at each corner
+// where the slope per sample changes by s = ±8 f/fs. Sine is sin_turns (polynomial, vectorises).
+//
+//   versor::audio::Oscillator osc;
+//   osc.Init(48000.0f);
+//   osc.SetWaveform(versor::audio::Oscillator::Waveform::saw);
+//   osc.SetFrequency(440.0f);
+//   float x = osc.Process();
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include <versor/audio/gain.hpp>
+
+namespace versor::audio {
+
+class Oscillator {
+ public:
+  enum class Waveform : std::uint8_t { sine, saw, square, triangle };
+
+  void Init(float sample_rate) noexcept {
+    sample_rate_ = sample_rate;
+    phase_ = 0.0;
+    SetFrequency(440.0f);
+  }
+  void SetWaveform(Waveform w) noexcept { wave_ = w; }
+  void SetFrequency(float hz) noexcept { inc_ = hz / sample_rate_; }
+  void SetPhase(double turns) noexcept { phase_ = turns - std::floor(turns); }
+  [[nodiscard]] double phase() const noexcept { return phase_; }
+  [[nodiscard]] Waveform waveform() const noexcept { return wave_; }
+
+  [[nodiscard]] float Process() noexcept {
+    const float y = Sample(static_cast<float>(phase_), inc_);
+    Advance(inc_);
+    return y;
+  }
+
+  // A block whose phase increment moves linearly from the current frequency to hz_end (glides
+  // stay continuous across blocks); the sine path has no branches and vectorises.
+  void ProcessBlock(float* out, int n, float hz_end) noexcept {
+    const float inc0 = inc_, inc1 = hz_end / sample_rate_;
+    const float dinc = n > 0 ? (inc1 - inc0) / static_cast<float>(n) : 0.0f;
+    const float p0 = static_cast<float>(phase_);
+    if (wave_ == Waveform::sine) {
+      for (int i = 0; i < n; ++i) {
+        const float fi = static_cast<float>(i);
+        out[i] = sin_turns(p0 + fi * inc0 + 0.5f * fi * (fi - 1.0f) * dinc);
+      }
+      const double nd = n;
+      phase_ += nd * inc0 + 0.5 * nd * (nd - 1.0) * dinc;
+      phase_ -= std::floor(phase_);
+    } else {
+      float inc = inc0;
+      for (int i = 0; i < n; ++i) {
+        out[i] = Sample(static_cast<float>(phase_), inc);
+        Advance(inc);
+        inc += dinc;
+      }
+    }
+    inc_ = inc1;
+  }
+
+  // The phase bookkeeping of ProcessBlock without the samples: the block's start phase, increment
+  // and increment slope (φ(i) = φ0 + i·inc0 + ½ i(i-1)·dinc), for retarded-time evaluation.
+  void AdvanceBlock(int n, float hz_end, double& phase0, float& inc0, float& dinc) noexcept {
+    phase0 = phase_;
+    inc0 = inc_;
+    const float inc1 = hz_end / sample_rate_;
+    dinc = n > 0 ? (inc1 - inc0) / static_cast<float>(n) : 0.0f;
+    const double nd = n;
+    phase_ += nd * inc0 + 0.5 * nd * (nd - 1.0) * dinc;
+    phase_ -= std::floor(phase_);
+    inc_ = inc1;
+  }
+
+  // Residuals (τ in [0,1) samples from the discontinuity on either side).
+  [[nodiscard]] static float PolyBlep(float t, float dt) noexcept {
+    if (t < dt) { t /= dt; return t + t - t * t - 1.0f; }             // -(1-τ)²
+    if (t > 1.0f - dt) { t = (t - 1.0f) / dt; return t * t + t + t + 1.0f; }  // (1+τ)²
+    return 0.0f;
+  }
+  [[nodiscard]] static float PolyBlamp(float t, float dt) noexcept {
+    if (t < dt) { const float u = 1.0f - t / dt; return u * u * u / 6.0f; }
+    if (t > 1.0f - dt) { const float u = 1.0f - (1.0f - t) / dt; return u * u * u / 6.0f; }
+    return 0.0f;
+  }
+
+ private:
+  [[nodiscard]] float Sample(float p, float dt) const noexcept {
+    switch (wave_) {
+      case Waveform::sine: return sin_turns(p);
+      case Waveform::saw: return 2.0f * p - 1.0f - PolyBlep(p, dt);        // jump of -2 at φ = 0
+      case Waveform::square: {
+        const float naive = p < 0.5f ? 1.0f : -1.0f;
+        float q = p + 0.5f;
+        q -= std::floor(q);
+        return naive + PolyBlep(p, dt) - PolyBlep(q, dt);                   // +2 at 0, -2 at ½
+      }
+      case Waveform::triangle: {
+        const float naive = 1.0f - 4.0f * std::fabs(p - 0.5f);
+        float q = p + 0.5f;
+        q -= std::floor(q);
+        const float s = 8.0f * dt;  // slope change per sample: +s at φ = 0, -s at φ = ½
+        return naive + s * PolyBlamp(p, dt) - s * PolyBlamp(q, dt);
+      }
+    }
+    return 0.0f;
+  }
+  void Advance(float inc) noexcept {
+    phase_ += inc;
+    if (phase_ >= 1.0) phase_ -= 1.0;
+    if (phase_ < 0.0) phase_ += 1.0;
+  }
+
+  float sample_rate_ = 48000.0f, inc_ = 0.0f;
+  double phase_ = 0.0;
+  Waveform wave_ = Waveform::sine;
+};
+
+}  // namespace versor::audio

@@ -1,0 +1,33 @@
+// One interface for every spatialiser, chosen per output. For a source in direction u (unit, ADM
+// frame) with spread s ∈ [0, 1] a spatialiser gives one gain per bus channel; the engine ramps each
+// voice's gains linearly across the block and sums into the bus. finish() turns the bus into the
+// output (identity for panners, a decoder for Ambisonics, HRIR convolution for binaural).
+//
+//   versor::audio::StereoPanner pan;
+//   float g[2];
+//   int hint = 0;
+//   pan.gains(versor::audio::adm_direction(30, 0), 0.0f, g, hint);
+#pragma once
+#include <versor/audio/coords.hpp>
+
+namespace versor::audio {
+
+class Spatialiser {
+ public:
+  virtual ~Spatialiser() = default;
+  [[nodiscard]] virtual int bus_channels() const noexcept = 0;
+  [[nodiscard]] virtual int output_channels() const noexcept { return bus_channels(); }
+  // g has bus_channels() entries; hint is per-voice state a spatialiser may keep (VBAP's last
+  // triangle), 0 on a voice's first call.
+  virtual void gains(Vec3 direction, float spread, float* g, int& hint) const noexcept = 0;
+  // bus: bus_channels() planar buffers; out: output_channels(). May be the same pointers when the
+  // counts agree and the spatialiser is a pure panner.
+  virtual void finish(float* const* bus, float* const* out, int frames) noexcept {
+    const int n = bus_channels();
+    for (int c = 0; c < n; ++c)
+      if (bus[c] != out[c])
+        for (int i = 0; i < frames; ++i) out[c][i] = bus[c][i];
+  }
+};
+
+}  // namespace versor::audio

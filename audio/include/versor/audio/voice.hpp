@@ -1,0 +1,158 @@
+// A voice: one oscillator (sine, saw, square, triangle, white or pink noise, two-operator FM) times
+// an ADSR envelope times a smoothed amplitude. Every parameter glides:
+//   frequency  f = 2^p, p ramps linearly over the glide time (constant-time, pitch-linear glide);
+//   amplitude  a = 10^(dB/20), ramps linearly over 10 ms;  FM index ramps over 10 ms.
+// Within a block the phase increment moves linearly between the block's end points, so nothing
+// steps. Everything is set in Init; Start/Release/Set* and Process never allocate.
+//
+//   versor::audio::Voice v;
+//   v.Init(48000.0f);
+//   v.Start({.waveform = versor::audio::Waveform::saw, .frequency = 220.0f, .gain_db = -12.0f});
+//   float block[128];
+//   v.Process(block, 128);
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include <versor/audio/adsr.hpp>
+#include <versor/audio/fm.hpp>
+#include <versor/audio/gain.hpp>
+#include <versor/audio/noise.hpp>
+#include <versor/audio/oscillator.hpp>
+#include <versor/audio/smoother.hpp>
+
+namespace versor::audio {
+
+enum class Waveform : std::uint8_t { sine, saw, square, triangle, white_noise, pink_noise, fm };
+
+struct VoiceParams {
+  Waveform waveform = Waveform::sine;
+  float frequency = 440.0f;   // Hz
+  float gain_db = -12.0f;
+  float fm_ratio = 1.0f;      // modulator / carrier
+  float fm_index = 0.0f;      // radians of phase deviation
+  float attack = 0.005f, decay = 0.05f, sustain = 1.0f, release = 0.05f;  // s, s, level, s
+  float glide = 0.0f;         // s for a frequency change
+  std::uint32_t seed = 1u;    // noise
+};
+
+enum class VoiceParam : std::uint8_t { frequency, gain_db, fm_index, fm_ratio, glide };
+
+class Voice {
+ public:
+  void Init(float sample_rate) noexcept {
+    sample_rate_ = sample_rate;
+    osc_.Init(sample_rate);
+    fm_.Init(sample_rate);
+    env_.Init(sample_rate);
+    pitch_.Init(sample_rate, 0.0f, std::log2(440.0f));
+    amp_.Init(sample_rate, 0.010f, 0.0f);
+    index_.Init(sample_rate, 0.010f, 0.0f);
+  }
+
+  void Start(const VoiceParams& p) noexcept {
+    params_ = p;
+    switch (p.waveform) {
+      case Waveform::saw: osc_.SetWaveform(Oscillator::Waveform::saw); break;
+      case Waveform::square: osc_.SetWaveform(Oscillator::Waveform::square); break;
+      case Waveform::triangle: osc_.SetWaveform(Oscillator::Waveform::triangle); break;
+      default: osc_.SetWaveform(Oscillator::Waveform::sine); break;
+    }
+    osc_.SetPhase(0.0);
+    osc_.SetFrequency(p.frequency);
+    fm_.Init(sample_rate_);
+    fm_.SetFrequency(p.frequency);
+    fm_.SetRatio(p.fm_ratio);
+    white_.Init(p.seed);
+    pink_.Init(p.seed);
+    pitch_.Reset(std::log2(p.frequency));
+    pitch_.SetLength(static_cast<int>(std::lround(p.glide * sample_rate_)));
+    amp_.Reset(db_to_gain(p.gain_db));
+    index_.Reset(p.fm_index);
+    env_.SetTimes(p.attack, p.decay, p.sustain, p.release);
+    env_.Gate(true);
+  }
+  void Release() noexcept { env_.Gate(false); }
+  void Set(VoiceParam which, float value) noexcept {
+    switch (which) {
+      case VoiceParam::frequency: pitch_.SetTarget(std::log2(value)); break;
+      case VoiceParam::gain_db: amp_.SetTarget(db_to_gain(value)); break;
+      case VoiceParam::fm_index: index_.SetTarget(value); break;
+      case VoiceParam::fm_ratio: fm_.SetRatio(value); break;
+      case VoiceParam::glide: pitch_.SetLength(static_cast<int>(std::lround(value * sample_rate_))); break;
+    }
+  }
+
+  // n ≤ 4096 samples of the emitted signal.
+  void Process(float* out, int n) noexcept {
+    const float hz_end = std::exp2(pitch_.Advance(n));
+    switch (params_.waveform) {
+      case Waveform::white_noise:
+        for (int i = 0; i < n; ++i) out[i] = white_.Process();
+        break;
+      case Waveform::pink_noise:
+        for (int i = 0; i < n; ++i) out[i] = pink_.Process();
+        break;
+      case Waveform::fm:
+        fm_.SetIndex(index_.Advance(n));
+        fm_.ProcessBlock(out, n, hz_end);
+        break;
+      default: osc_.ProcessBlock(out, n, hz_end); break;
+    }
+    const float a0 = amp_.value(), a1 = amp_.Advance(n);
+    const float da = (a1 - a0) / static_cast<float>(n);
+    if (env_.steady() && a0 == a1) {
+      const float g = env_.level() * a0;
+      for (int i = 0; i < n; ++i) out[i] *= g;
+    } else {
+      float env[kMaxBlock];
+      for (int done = 0; done < n; done += kMaxBlock) {
+        const int m = n - done < kMaxBlock ? n - done : kMaxBlock;
+        env_.ProcessBlock(env, m);
+        for (int i = 0; i < m; ++i)
+          out[done + i] *= env[i] * (a0 + da * static_cast<float>(done + i + 1));
+      }
+    }
+  }
+
+  // For a sine voice: advances n samples exactly as Process would and describes the block instead
+  // of rendering it — phase φ0, increment inc0 and slope dinc, and the amplitude as a line
+  // a0 + da·o through the first and last samples' envelope × gain. False for other waveforms.
+  [[nodiscard]] bool Describe(int n, double& phase0, float& inc0, float& dinc, float& a0, float& da) noexcept {
+    if (params_.waveform != Waveform::sine || n <= 0) return false;
+    osc_.AdvanceBlock(n, std::exp2(pitch_.Advance(n)), phase0, inc0, dinc);
+    const float g0 = amp_.value(), g1 = amp_.Advance(n), dg = (g1 - g0) / static_cast<float>(n);
+    float e0 = env_.level(), e1 = e0;
+    if (!env_.steady()) {
+      float env[kMaxBlock];
+      for (int done = 0; done < n; done += kMaxBlock) {
+        const int m = n - done < kMaxBlock ? n - done : kMaxBlock;
+        env_.ProcessBlock(env, m);
+        if (done == 0) e0 = env[0];
+        e1 = env[m - 1];
+      }
+    }
+    a0 = e0 * (g0 + dg);
+    da = n > 1 ? (e1 * g1 - a0) / static_cast<float>(n - 1) : 0.0f;
+    return true;
+  }
+  [[nodiscard]] Waveform waveform() const noexcept { return params_.waveform; }
+
+  [[nodiscard]] bool active() const noexcept { return env_.active(); }
+  [[nodiscard]] const Adsr& envelope() const noexcept { return env_; }
+  [[nodiscard]] float frequency() const noexcept { return std::exp2(pitch_.value()); }
+  [[nodiscard]] float amplitude() const noexcept { return amp_.value(); }
+
+ private:
+  static constexpr int kMaxBlock = 256;
+  float sample_rate_ = 48000.0f;
+  VoiceParams params_{};
+  Oscillator osc_;
+  Fm2 fm_;
+  WhiteNoise white_;
+  PinkNoise pink_;
+  Adsr env_;
+  LinearRamp pitch_, amp_, index_;
+};
+
+}  // namespace versor::audio

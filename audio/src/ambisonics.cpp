@@ -1,0 +1,184 @@
+// Spherical harmonics (AmbiX), max-rE weights and the two decoders.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <versor/audio/ambisonics.hpp>
+#include <versor/audio/gain.hpp>
+
+namespace versor::audio {
+namespace hoa {
+
+void sn3d(int order, Vec3 u, float* y) noexcept {
+  const float x = u.x, yy = u.y, z = u.z;
+  y[0] = 1.0f;
+  if (order < 1) return;
+  y[1] = yy;
+  y[2] = z;
+  y[3] = x;
+  if (order < 2) return;
+  const float s3 = 1.7320508075688772f;
+  y[4] = s3 * x * yy;
+  y[5] = s3 * yy * z;
+  y[6] = 0.5f * (3.0f * z * z - 1.0f);
+  y[7] = s3 * x * z;
+  y[8] = 0.5f * s3 * (x * x - yy * yy);
+  if (order < 3) return;
+  const float a = 0.7905694150420949f;   // √(5/8)
+  const float b = 3.872983346207417f;    // √15
+  const float c = 0.6123724356957945f;   // √(3/8)
+  y[9] = a * yy * (3.0f * x * x - yy * yy);
+  y[10] = b * x * yy * z;
+  y[11] = c * yy * (5.0f * z * z - 1.0f);
+  y[12] = 0.5f * z * (5.0f * z * z - 3.0f);
+  y[13] = c * x * (5.0f * z * z - 1.0f);
+  y[14] = 0.5f * b * z * (x * x - yy * yy);
+  y[15] = a * x * (x * x - 3.0f * yy * yy);
+}
+
+float max_re_weight(int n, int order) noexcept {
+  const double t = std::cos(137.9 * 3.14159265358979323846 / 180.0 / (order + 1.51));
+  return static_cast<float>(std::legendre(static_cast<unsigned>(n), t));
+}
+
+}  // namespace hoa
+
+namespace {
+void check_order(int order) {
+  if (order < 1 || order > 3)
+    throw std::invalid_argument("Ambisonics: order " + std::to_string(order) + " is not supported (1 to 3)");
+}
+// Points spread evenly over the sphere (golden-angle spiral); used to normalise energy.
+std::vector<Vec3> fibonacci_sphere(int n) {
+  std::vector<Vec3> p(static_cast<std::size_t>(n));
+  const double ga = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n, r = std::sqrt(1.0 - z * z);
+    p[static_cast<std::size_t>(i)] = {static_cast<float>(r * std::cos(ga * i)), static_cast<float>(r * std::sin(ga * i)),
+                                      static_cast<float>(z)};
+  }
+  return p;
+}
+}  // namespace
+
+std::vector<float> ambisonic_decoder_matrix(int order, const std::vector<Vec3>& dirs, AmbisonicDecoder::Method method,
+                                            bool max_re) {
+  check_order(order);
+  const int k = hoa::channels(order), l = static_cast<int>(dirs.size());
+  if (l == 0) throw std::invalid_argument("Ambisonics: a decoder needs at least one speaker");
+  std::vector<double> y(static_cast<std::size_t>(k * l));  // K × L
+  for (int s = 0; s < l; ++s) {
+    float t[16];
+    hoa::sn3d(order, dirs[static_cast<std::size_t>(s)], t);
+    for (int c = 0; c < k; ++c) y[static_cast<std::size_t>(c * l + s)] = t[c];
+  }
+  std::vector<double> d(static_cast<std::size_t>(l * k));  // L × K
+  if (method == AmbisonicDecoder::Method::sampling) {
+    for (int s = 0; s < l; ++s)
+      for (int c = 0; c < k; ++c)
+        d[static_cast<std::size_t>(s * k + c)] = (2 * hoa::degree_of(c) + 1) * y[static_cast<std::size_t>(c * l + s)] / l;
+  } else {
+    // (Y Yᵀ + λI)⁻¹ by Gauss-Jordan, then Yᵀ times it.
+    std::vector<double> a(static_cast<std::size_t>(k * 2 * k), 0.0);
+    double trace = 0;
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        double s = 0;
+        for (int q = 0; q < l; ++q) s += y[static_cast<std::size_t>(i * l + q)] * y[static_cast<std::size_t>(j * l + q)];
+        a[static_cast<std::size_t>(i * 2 * k + j)] = s;
+        if (i == j) trace += s;
+      }
+    const double lambda = 1e-3 * trace / k;
+    for (int i = 0; i < k; ++i) {
+      a[static_cast<std::size_t>(i * 2 * k + i)] += lambda;
+      a[static_cast<std::size_t>(i * 2 * k + k + i)] = 1.0;
+    }
+    for (int col = 0; col < k; ++col) {
+      int piv = col;
+      for (int r = col + 1; r < k; ++r)
+        if (std::fabs(a[static_cast<std::size_t>(r * 2 * k + col)]) > std::fabs(a[static_cast<std::size_t>(piv * 2 * k + col)])) piv = r;
+      for (int j = 0; j < 2 * k; ++j) std::swap(a[static_cast<std::size_t>(col * 2 * k + j)], a[static_cast<std::size_t>(piv * 2 * k + j)]);
+      const double p = a[static_cast<std::size_t>(col * 2 * k + col)];
+      for (int j = 0; j < 2 * k; ++j) a[static_cast<std::size_t>(col * 2 * k + j)] /= p;
+      for (int r = 0; r < k; ++r) {
+        if (r == col) continue;
+        const double f = a[static_cast<std::size_t>(r * 2 * k + col)];
+        for (int j = 0; j < 2 * k; ++j) a[static_cast<std::size_t>(r * 2 * k + j)] -= f * a[static_cast<std::size_t>(col * 2 * k + j)];
+      }
+    }
+    for (int s = 0; s < l; ++s)
+      for (int c = 0; c < k; ++c) {
+        double v = 0;
+        for (int q = 0; q < k; ++q) v += y[static_cast<std::size_t>(q * l + s)] * a[static_cast<std::size_t>(q * 2 * k + k + c)];
+        d[static_cast<std::size_t>(s * k + c)] = v;
+      }
+  }
+  if (max_re)
+    for (int s = 0; s < l; ++s)
+      for (int c = 0; c < k; ++c) d[static_cast<std::size_t>(s * k + c)] *= hoa::max_re_weight(hoa::degree_of(c), order);
+  // Energy over the sphere, averaged, to 1.
+  const auto probe = fibonacci_sphere(2000);
+  double e = 0;
+  for (Vec3 u : probe) {
+    float t[16];
+    hoa::sn3d(order, u, t);
+    for (int s = 0; s < l; ++s) {
+      double g = 0;
+      for (int c = 0; c < k; ++c) g += d[static_cast<std::size_t>(s * k + c)] * t[c];
+      e += g * g;
+    }
+  }
+  const double scale = 1.0 / std::sqrt(e / static_cast<double>(probe.size()));
+  std::vector<float> out(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) out[i] = static_cast<float>(d[i] * scale);
+  return out;
+}
+
+AmbisonicEncoder::AmbisonicEncoder(int order) : order_(order) { check_order(order); }
+
+void AmbisonicEncoder::gains(Vec3 u, float spread, float* g, int&) const noexcept {
+  hoa::sn3d(order_, u, g);
+  if (spread > 0) {
+    const float w = 1.0f - std::min(spread, 1.0f);
+    float f = w;
+    for (int n = 1; n <= order_; ++n, f *= w)
+      for (int c = n * n; c < (n + 1) * (n + 1); ++c) g[c] *= f;
+  }
+}
+
+AmbisonicDecoder::AmbisonicDecoder(int order, const Layout& layout, Method method, bool max_re)
+    : AmbisonicEncoder(order), speakers_(layout.channels()) {
+  std::vector<Vec3> dirs;
+  std::vector<int> chan;
+  for (int c = 0; c < speakers_; ++c)
+    if (!layout.speakers[static_cast<std::size_t>(c)].lfe) {
+      dirs.push_back(layout.speakers[static_cast<std::size_t>(c)].direction());
+      chan.push_back(c);
+    }
+  const auto d = ambisonic_decoder_matrix(order, dirs, method, max_re);
+  const int k = hoa::channels(order);
+  matrix_.assign(static_cast<std::size_t>(speakers_ * k), 0.0f);
+  for (std::size_t s = 0; s < chan.size(); ++s) {
+    const float trim = db_to_gain(layout.speakers[static_cast<std::size_t>(chan[s])].trim_db);
+    for (int c = 0; c < k; ++c)
+      matrix_[static_cast<std::size_t>(chan[s] * k + c)] = trim * d[s * static_cast<std::size_t>(k) + static_cast<std::size_t>(c)];
+  }
+}
+
+void AmbisonicDecoder::finish(float* const* bus, float* const* out, int frames) noexcept {
+  const int k = bus_channels();
+  for (int s = 0; s < speakers_; ++s) {
+    float* o = out[s];
+    for (int i = 0; i < frames; ++i) o[i] = 0.0f;
+    const float* row = &matrix_[static_cast<std::size_t>(s * k)];
+    for (int c = 0; c < k; ++c) {
+      const float w = row[c];
+      if (w == 0.0f) continue;
+      const float* b = bus[c];
+      for (int i = 0; i < frames; ++i) o[i] += w * b[i];
+    }
+  }
+}
+
+}  // namespace versor::audio

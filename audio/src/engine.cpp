@@ -1,0 +1,276 @@
+// The audio graph's block loop.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <versor/audio/engine.hpp>
+#include <versor/audio/rt_guard.hpp>
+
+namespace versor::audio {
+
+void validate(const EngineConfig& c) {
+  const float rates[] = {44100.0f, 48000.0f, 88200.0f, 96000.0f};
+  if (std::find(std::begin(rates), std::end(rates), c.sample_rate) == std::end(rates))
+    throw std::invalid_argument("audio: unsupported sample rate " + std::to_string(static_cast<int>(c.sample_rate)) +
+                                " Hz (supported: 44100, 48000, 88200, 96000)");
+  if (c.block_size < 16 || c.block_size > 2048 || (c.block_size & (c.block_size - 1)) != 0)
+    throw std::invalid_argument("audio: unsupported block size " + std::to_string(c.block_size) +
+                                " (a power of two from 16 to 2048)");
+  if (c.max_voices < 1 || c.max_sources < 1) throw std::invalid_argument("audio: max_voices and max_sources must be positive");
+  if (c.distance.reference <= 0 || c.distance.maximum < c.distance.reference)
+    throw std::invalid_argument("audio: distance model needs 0 < reference <= maximum");
+}
+
+Vec3 Engine::Track::at(std::int64_t t) const noexcept {
+  if (t >= t_to || t_to <= t_from) return to;
+  if (t <= t_from) return from;
+  const float a = static_cast<float>(static_cast<double>(t - t_from) / static_cast<double>(t_to - t_from));
+  return from + a * (to - from);
+}
+
+Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatialiser)
+    : config_(config), spatialiser_(std::move(spatialiser)), snapshots_(config.max_sources) {
+  validate(config_);
+  if (!spatialiser_) throw std::invalid_argument("audio: no spatialiser");
+  const int b = config_.block_size, nb = spatialiser_->bus_channels();
+  pool_.Init(config_.sample_rate, config_.max_voices);
+  max_delay_samples_ = config_.max_delay_s * config_.sample_rate;
+  tail_samples_ = config_.propagation_delay ? static_cast<int>(std::ceil(max_delay_samples_)) + 2 : 0;
+  slots_.resize(static_cast<std::size_t>(config_.max_voices));
+  for (auto& s : slots_) {
+    s.delay.Init(static_cast<int>(std::ceil(max_delay_samples_)) + 2, b);
+    s.emitted.Init(static_cast<int>(std::ceil(max_delay_samples_)) + 2, b);
+  }
+  tracks_.resize(static_cast<std::size_t>(config_.max_sources));
+  active_.assign(static_cast<std::size_t>(config_.max_voices), 0);
+  gains_prev_.assign(static_cast<std::size_t>(config_.max_voices * nb), 0.0f);
+  gains_next_.assign(static_cast<std::size_t>(nb), 0.0f);
+  bus_storage_.assign(static_cast<std::size_t>(nb * b), 0.0f);
+  bus_.resize(static_cast<std::size_t>(nb));
+  bus_at_.resize(static_cast<std::size_t>(nb));
+  for (int c = 0; c < nb; ++c) bus_[static_cast<std::size_t>(c)] = &bus_storage_[static_cast<std::size_t>(c * b)];
+  mono_.assign(static_cast<std::size_t>(b), 0.0f);
+  delayed_.assign(static_cast<std::size_t>(b), 0.0f);
+  for (int q = 0; q < config_.command_queues; ++q)
+    queues_.push_back(std::make_unique<CommandQueue>(static_cast<std::size_t>(config_.command_queue_capacity)));
+  meters_.Init(spatialiser_->output_channels());
+  // 1 s time constant for the load average
+  meters_.set_average_coeff(1.0f - std::exp(-static_cast<float>(b) / config_.sample_rate));
+}
+
+void Engine::take_snapshot() noexcept {
+  if (!snapshots_.update()) return;
+  const VoiceFrame& f = snapshots_.reader();
+  const int n = std::min(f.count, static_cast<int>(f.sources.size()));
+  for (int i = 0; i < n; ++i) {
+    const SourceState& s = f.sources[static_cast<std::size_t>(i)];
+    if (s.id >= tracks_.size()) continue;
+    Track& t = tracks_[s.id];
+    const Vec3 p = engine_to_adm(s.position);
+    if (!t.known || f.time <= now_) {
+      t.from = t.to = p;
+      t.t_from = t.t_to = now_;
+      t.known = true;
+    } else {
+      t.from = t.at(now_);
+      t.t_from = now_;
+      t.to = p;
+      t.t_to = f.time;
+    }
+    t.velocity = engine_to_adm(s.velocity);
+    if (t.voice >= 0) {
+      Voice& v = pool_[t.voice];
+      if (!std::isnan(s.frequency)) v.Set(VoiceParam::frequency, s.frequency);
+      if (!std::isnan(s.gain_db)) v.Set(VoiceParam::gain_db, s.gain_db);
+    }
+  }
+}
+
+void Engine::apply(const Command& c) noexcept {
+  if (c.id >= tracks_.size()) { meters_.refused(); return; }
+  Track& t = tracks_[c.id];
+  switch (c.kind) {
+    case Command::Kind::voice_on: {
+      if (!t.known) {
+        t.from = t.to = engine_to_adm(c.position);
+        t.t_from = t.t_to = now_;
+        t.known = true;
+      }
+      int v = t.voice;
+      if (v < 0) {
+        v = pool_.Acquire();
+        if (v < 0) { meters_.refused(); return; }
+        t.voice = v;
+        active_[static_cast<std::size_t>(active_count_++)] = v;
+        Slot& s = slots_[static_cast<std::size_t>(v)];
+        s.delay.Clear();
+        s.emitted.Clear();
+        s.fresh = true;
+        s.hint = 0;
+        s.air_state = 0;
+      }
+      Slot& s = slots_[static_cast<std::size_t>(v)];
+      s.id = c.id;
+      s.spread = c.source.spread;
+      s.air = c.source.air_absorption;
+      s.releasing = false;
+      s.tail = tail_samples_;
+      const bool retarded = config_.propagation_delay && config_.retarded_sines && c.voice.waveform == Waveform::sine;
+      if (retarded != s.retarded) {  // a retriggered voice changing path starts from silence
+        s.delay.Clear();
+        s.emitted.Clear();
+      }
+      s.retarded = retarded;
+      pool_[v].Start(c.voice);
+      break;
+    }
+    case Command::Kind::voice_off:
+      if (t.voice >= 0) {
+        pool_[t.voice].Release();
+        slots_[static_cast<std::size_t>(t.voice)].releasing = true;
+      }
+      break;
+    case Command::Kind::set:
+      if (t.voice < 0) break;
+      if (c.param == static_cast<std::uint8_t>(SourceParam::spread))
+        slots_[static_cast<std::size_t>(t.voice)].spread = c.value;
+      else
+        pool_[t.voice].Set(static_cast<VoiceParam>(c.param), c.value);
+      break;
+  }
+}
+
+void Engine::retire(int k) noexcept {
+  const int v = active_[static_cast<std::size_t>(k)];
+  Slot& s = slots_[static_cast<std::size_t>(v)];
+  tracks_[s.id].voice = -1;
+  pool_.Free(v);
+  active_[static_cast<std::size_t>(k)] = active_[static_cast<std::size_t>(--active_count_)];
+}
+
+void Engine::render(int offset, int n) noexcept {
+  const int nb = spatialiser_->bus_channels();
+  for (int c = 0; c < nb; ++c) bus_at_[static_cast<std::size_t>(c)] = bus_[static_cast<std::size_t>(c)] + offset;
+  const std::int64_t t_end = now_ + offset + n;
+  const float fs = config_.sample_rate, c_sound = config_.speed_of_sound, inv_n = 1.0f / static_cast<float>(n);
+  float* mono = mono_.data();
+  float* delayed = delayed_.data();
+  float* gn = gains_next_.data();
+  for (int k = 0; k < active_count_;) {
+    const int v = active_[static_cast<std::size_t>(k)];
+    Slot& s = slots_[static_cast<std::size_t>(v)];
+    Voice& voice = pool_[v];
+    if (config_.propagation_delay && k + 3 < active_count_) {  // three voices ahead
+      const Slot& ahead = slots_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k + 3)])];
+      if (!ahead.retarded) ahead.delay.Prefetch(ahead.tau, n);
+    }
+    const Track& tr = tracks_[s.id];
+    const Vec3 p = tr.at(t_end);
+    const float d = norm(p);
+    const Vec3 u = d > 1e-6f ? (1.0f / d) * p : Vec3{1, 0, 0};
+    spatialiser_->gains(u, s.spread, gn, s.hint);
+    const float att = config_.distance.gain(d);
+    for (int c = 0; c < nb; ++c) gn[c] *= att;
+    float tau = 0;
+    if (config_.propagation_delay) {
+      const float closing = std::max(c_sound + dot(tr.velocity, u), 0.5f * c_sound);
+      tau = std::min(d / closing * fs, max_delay_samples_);
+    }
+    float* gp = &gains_prev_[static_cast<std::size_t>(v * nb)];
+    if (s.fresh) {
+      for (int c = 0; c < nb; ++c) gp[c] = gn[c];
+      s.tau = tau;
+      s.fresh = false;
+    }
+    const float* sig = mono;
+    if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
+      EmittedBlock blk;
+      blk.start = now_ + offset;
+      blk.length = n;
+      if (!voice.active() || !voice.Describe(n, blk.phase, blk.inc0, blk.dinc, blk.amp0, blk.damp)) s.tail -= n;
+      s.emitted.Push(blk);
+      s.emitted.Render(delayed, now_ + offset, n, s.tau, tau);
+      sig = delayed;
+    } else {
+      if (voice.active()) {
+        voice.Process(mono, n);
+      } else {
+        for (int i = 0; i < n; ++i) mono[i] = 0.0f;
+        s.tail -= n;
+      }
+      if (config_.propagation_delay) {
+        s.delay.Process(mono, delayed, n, s.tau, tau);
+        sig = delayed;
+      }
+    }
+    int bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf (an OR reduction vectorises)
+    for (int i = 0; i < n; ++i) bad |= !(sig[i] - sig[i] == 0.0f);
+    if (bad) {  // a voice gone NaN/inf: muted, counted, never mixed
+      meters_.muted();
+      retire(k);
+      continue;
+    }
+    if (s.air) {
+      const float a = air_absorption_coeff(d, fs);
+      float y = s.air_state;
+      for (int i = 0; i < n; ++i) delayed[i] = y += a * (sig[i] - y);
+      s.air_state = y;
+      sig = delayed;
+    }
+    for (int c = 0; c < nb; ++c) {
+      const float g0 = gp[c], dg = (gn[c] - g0) * inv_n;
+      if (g0 == 0.0f && dg == 0.0f) continue;
+      float* o = bus_at_[static_cast<std::size_t>(c)];
+      for (int i = 0; i < n; ++i) o[i] += sig[i] * (g0 + dg * static_cast<float>(i + 1));
+      gp[c] = gn[c];
+    }
+    s.tau = tau;
+    if (!voice.active() && s.tail <= 0) {
+      retire(k);
+      continue;
+    }
+    ++k;
+  }
+}
+
+void Engine::process(float* const* out, int frames) noexcept {
+  rt::AudioCallbackScope scope;
+  const auto start = std::chrono::steady_clock::now();  // vDSO clock read, no system call
+  const int nb = spatialiser_->bus_channels(), no = spatialiser_->output_channels();
+  if (frames <= 0 || frames > config_.block_size) {
+    for (int c = 0; c < no; ++c)
+      for (int i = 0; i < std::max(frames, 0); ++i) out[c][i] = 0.0f;
+    return;
+  }
+  take_snapshot();
+  for (int c = 0; c < nb; ++c) std::fill(bus_[static_cast<std::size_t>(c)], bus_[static_cast<std::size_t>(c)] + frames, 0.0f);
+  int done = 0;
+  while (done < frames) {
+    // Apply everything due by now + done; find the next command time inside the block.
+    std::int64_t next = now_ + frames;
+    for (auto& q : queues_) {
+      while (const Command* c = q->peek()) {
+        if (c->time > now_ + done) { next = std::min(next, c->time); break; }
+        apply(*c);
+        q->pop();
+      }
+    }
+    const int seg = static_cast<int>(std::min<std::int64_t>(next - now_, frames)) - done;
+    render(done, seg);
+    done += seg;
+  }
+  spatialiser_->finish(bus_.data(), out, frames);
+  for (int c = 0; c < no; ++c) {
+    float peak = 0;
+    for (int i = 0; i < frames; ++i) peak = std::max(peak, std::fabs(out[c][i]));
+    meters_.channel(c, peak);
+  }
+  now_ += frames;
+  clock_.store(now_, std::memory_order_release);
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  meters_.block(static_cast<float>(spent * config_.sample_rate / frames), active_count_);
+}
+
+}  // namespace versor::audio

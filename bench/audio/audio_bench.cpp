@@ -1,0 +1,178 @@
+// Offline rendering speed of the audio engine, one thread: 1024 sine voices on moving sources
+// (orbits of 2-20 m, so gains and delays change every sample), 48 kHz, 128-frame blocks, 10 s of
+// audio, snapshots at 60 fps. Wall seconds per 10 s rendered, median of 3 runs, for:
+//   stereo (equal-power), vbap8 (octagon), hoa3 (3rd-order AmbiX, 16 channels), binaural (hoa3 +
+//   the binaural stage), and the binaural stage alone on a 16-channel bus (binaural_extra_s: its
+//   cost does not depend on the voices).
+// No flag: the Google Benchmark listing and a summary table against the targets of issue 5;
+// --summary: the table alone (what `make bench` shows); --json: exactly one JSON object
+// {"voices": 1024, "seconds": 10, "stereo_wall_s": …, "vbap8_wall_s": …, "hoa3_wall_s": …, "binaural_extra_s": …}.
+// Diagnostic environment knobs: NODELAY=1 (no propagation delay), MAXDELAY=s (delay-line length).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <versor/audio/ambisonics.hpp>
+#include <versor/audio/binaural.hpp>
+#include <versor/audio/engine.hpp>
+#include <versor/audio/layout.hpp>
+#include <versor/audio/offline.hpp>
+#include <versor/audio/stereo.hpp>
+#include <versor/audio/vbap.hpp>
+
+namespace va = versor::audio;
+
+namespace {
+constexpr int kVoices = 1024;
+constexpr int kSeconds = 10;
+constexpr float kFs = 48000.0f;
+
+va::Layout octagon() {
+  va::Layout l;
+  l.name = "octagon";
+  for (int i = 0; i < 8; ++i) {
+    char n[8];
+    std::snprintf(n, sizeof n, "s%d", i);
+    l.speakers.push_back({n, 22.5f + 45.0f * static_cast<float>(i), 0.0f, 1.0f, false, 0.0f});
+  }
+  return l;
+}
+
+std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
+  if (kind == "stereo") return std::make_unique<va::StereoPanner>();
+  if (kind == "vbap8") return std::make_unique<va::Vbap>(octagon());
+  if (kind == "hoa3") return std::make_unique<va::AmbisonicEncoder>(3);
+  return std::make_unique<va::BinauralRenderer>(3, va::BinauralRenderer::default_sofa_path(), kFs, 128);
+}
+
+// Renders kSeconds of kVoices orbiting sine voices; the set-up (allocation, SOFA loading, FFT
+// planning) is outside the timed part.
+void render(benchmark::State& state, const std::string& kind, int voices) {
+  state.PauseTiming();
+  va::Engine e({.sample_rate = kFs, .block_size = 128, .max_voices = voices, .max_sources = voices,
+                .max_delay_s = std::getenv("MAXDELAY") ? std::stof(std::getenv("MAXDELAY")) : 0.07f,  // sources ≤ 20 m
+                .propagation_delay = std::getenv("NODELAY") == nullptr, .command_queue_capacity = voices + 16},
+               make(kind));
+  for (int v = 0; v < voices; ++v) {
+    va::VoiceParams p{.waveform = va::Waveform::sine, .frequency = 100.0f + 3.7f * static_cast<float>(v), .gain_db = -40.0f};
+    (void)e.command_queue(0).try_enqueue(va::Command::voice_on(static_cast<std::uint32_t>(v), 0, p));
+  }
+  va::OfflineRenderer r(e, 60.0);
+  state.ResumeTiming();
+  r.render(static_cast<std::int64_t>(kSeconds * kFs),
+           [&](std::int64_t, std::int64_t t_end) {
+             auto& f = e.snapshots().writer();
+             const float t = static_cast<float>(t_end) / kFs;
+             f.time = t_end;
+             f.count = voices;
+             for (int v = 0; v < voices; ++v) {
+               const float radius = 2.0f + 18.0f * static_cast<float>(v % 97) / 96.0f;
+               const float w = 0.2f + 0.01f * static_cast<float>(v % 31), ph = 0.37f * static_cast<float>(v);
+               const float c = std::cos(w * t + ph), s = std::sin(w * t + ph);
+               f.sources[static_cast<std::size_t>(v)] = {
+                   .id = static_cast<std::uint32_t>(v),
+                   .position = {radius * c, 0.5f * s, radius * s},
+                   .velocity = {-radius * w * s, 0.5f * w * c, radius * w * c}};
+             }
+             e.snapshots().publish();
+           },
+           nullptr);
+  benchmark::DoNotOptimize(e.meters().read().channel_peak);
+}
+
+// The binaural stage alone: 10 s of 128-frame blocks of a 16-channel (3rd-order) bus through
+// BinauralRenderer::finish — what binaural adds, whatever the voice count.
+void BM_binaural_bus(benchmark::State& state) {
+  va::BinauralRenderer bin(3, va::BinauralRenderer::default_sofa_path(), kFs, 128);
+  std::vector<float> bus(16 * 128), ears(2 * 128);
+  std::vector<float*> b(16), o(2);
+  for (int c = 0; c < 16; ++c) b[static_cast<std::size_t>(c)] = &bus[static_cast<std::size_t>(c * 128)];
+  for (int c = 0; c < 2; ++c) o[static_cast<std::size_t>(c)] = &ears[static_cast<std::size_t>(c * 128)];
+  for (std::size_t i = 0; i < bus.size(); ++i) bus[i] = std::sin(0.01f * static_cast<float>(i));
+  for (auto _ : state) {
+    for (int blk = 0; blk < kSeconds * 375; ++blk) bin.finish(b.data(), o.data(), 128);
+    benchmark::DoNotOptimize(ears.data());
+  }
+}
+
+void BM_render(benchmark::State& state, std::string kind) {
+  for (auto _ : state) render(state, kind, static_cast<int>(state.range(0)));
+  state.counters["realtime_x"] = benchmark::Counter(kSeconds, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+struct Collect : benchmark::ConsoleReporter {
+  std::map<std::string, double> median, cpu;  // name → seconds (wall, CPU)
+  bool quiet = false;
+  bool ReportContext(const Context& c) override { return quiet ? true : ConsoleReporter::ReportContext(c); }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+      {
+        // (append, not operator+: GCC 12's -Wrestrict misfires on the latter)
+        std::string name = r.run_name.function_name;
+        if (!r.run_name.args.empty()) name.append("/").append(r.run_name.args);
+        median[name] = r.GetAdjustedRealTime();  // in the benchmark's unit: seconds
+        cpu[name] = r.GetAdjustedCPUTime();
+      }
+    if (!quiet) ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool json = false, summary = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--json") == 0) json = true;
+    else if (std::strcmp(argv[i], "--summary") == 0) summary = true;
+    else args.push_back(argv[i]);
+  }
+  benchmark::RegisterBenchmark("binaural_bus/16", BM_binaural_bus)
+      ->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime()->Unit(benchmark::kSecond);
+  for (const char* kind : {"stereo", "vbap8", "hoa3", "binaural"})
+    benchmark::RegisterBenchmark(std::string("render/").append(kind).c_str(), BM_render, std::string(kind))
+        ->Arg(kVoices)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime()->Unit(benchmark::kSecond);
+  int ac = static_cast<int>(args.size());
+  benchmark::Initialize(&ac, args.data());
+  Collect rep;
+  rep.quiet = json || summary;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  auto get = [&](const std::map<std::string, double>& m, const std::string& k) {
+    const auto it = m.find(k);
+    return it == m.end() ? -1.0 : it->second;
+  };
+  std::string n = "/";
+  n.append(std::to_string(kVoices));
+  const double st = get(rep.median, std::string("render/stereo").append(n)), vb = get(rep.median, std::string("render/vbap8").append(n)),
+               h3 = get(rep.median, std::string("render/hoa3").append(n)), bi = get(rep.median, std::string("render/binaural").append(n));
+  const double extra = get(rep.median, "binaural_bus/16");
+  if (json) {
+    std::printf("{\"voices\": %d, \"seconds\": %d, \"stereo_wall_s\": %.4f, \"vbap8_wall_s\": %.4f, "
+                "\"hoa3_wall_s\": %.4f, \"binaural_extra_s\": %.4f}\n",
+                kVoices, kSeconds, st, vb, h3, extra);
+    return 0;
+  }
+  std::printf("\n%-34s %9s %9s %9s %6s\n", "1024 voices, 10 s at 48 kHz", "wall s", "cpu s", "target", "");
+  auto row = [&](const char* label, const std::string& key, double target) {
+    const double w = get(rep.median, key), c = get(rep.cpu, key);
+    std::printf("%-34s %9.3f %9.3f %9.3f %6s\n", label, w, c, target, w >= 0 && w <= target ? "ok" : "MISS");
+  };
+  row("stereo", std::string("render/stereo").append(n), 0.6);
+  row("vbap8 (octagon)", std::string("render/vbap8").append(n), 10.0);
+  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 2.2);
+  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 2.7);
+  row("binaural extra (the stage alone)", "binaural_bus/16", 0.5);
+  std::printf("(medians of 3 runs; wall time is what the targets mean, CPU time shows what a shared machine\n"
+              " took from it; vbap8 has no target in the issue: 10 s would be real time)\n");
+  (void)bi, (void)st, (void)vb, (void)h3;
+  return 0;
+}

@@ -1,0 +1,30 @@
+# Tests of audio/. audio_tests links the allocation hook (alloc_hook.cpp): any malloc/free/new/delete
+# inside an audio callback aborts, so every test here also checks the real-time rule.
+add_executable(audio_tests
+  alloc_hook.cpp
+  dsp_test.cpp spatial_test.cpp engine_test.cpp layout_test.cpp binaural_test.cpp recorder_test.cpp)
+# FFTW in double precision is the tests' own spectrum analyser (spectrum.hpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VERSOR_TEST_FFTW REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(audio_tests PRIVATE versor::audio GTest::gtest_main PkgConfig::VERSOR_TEST_FFTW)
+target_compile_definitions(audio_tests PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(audio_tests DISCOVERY_TIMEOUT 60)
+
+# The live path against jackd's dummy back-end (started by the script; 10 s of 256 HOA-3 voices).
+add_executable(audio_live live_main.cpp alloc_hook.cpp)
+target_link_libraries(audio_live PRIVATE versor::audio)
+add_test(NAME audio.live_jack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_jack.sh $<TARGET_FILE:audio_live> 10)
+set_tests_properties(audio.live_jack PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+
+# Every public header compiles on its own: one translation unit per header.
+file(GLOB audio_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/audio/include/versor/audio/*.hpp)
+set(audio_header_units)
+foreach(h ${audio_public_headers})
+  get_filename_component(name ${h} NAME_WE)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+  file(CONFIGURE OUTPUT ${unit} CONTENT "#include <versor/audio/${name}.hpp>\n")
+  list(APPEND audio_header_units ${unit})
+endforeach()
+add_library(audio_header_check OBJECT ${audio_header_units})
+target_link_libraries(audio_header_check PRIVATE versor::audio)
+target_compile_options(audio_header_check PRIVATE -O0)
