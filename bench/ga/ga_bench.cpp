@@ -16,6 +16,7 @@
 #include <vector>
 #include <versor/cga.hpp>
 
+#include "../common/summary.hpp"
 #include "versor/ga/reference.hpp"
 
 namespace {
@@ -235,23 +236,7 @@ VERSOR_BENCH(BM_Reference_RotorOnVector);
 VERSOR_BENCH(BM_Reference_MotorOnPoint);
 VERSOR_BENCH(BM_Reference_FiveJointChain);
 
-// Collects the medians while the console reporter prints as usual.
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> median_ns;         // per iteration, real time
-  std::map<std::string, double> median_per_point;  // ns per point of the batch benchmark
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      const std::string name = r.run_name.function_name;
-      median_ns[name] = r.GetAdjustedRealTime() * (r.time_unit == benchmark::kMillisecond ? 1e6 : 1.0);
-      if (auto it = r.counters.find("ns_per_point"); it != r.counters.end()) median_per_point[name] = it->second;
-    }
-  }
-};
-
-void print_summary(const SummaryReporter& rep) {
+void print_summary(const versor::bench::Medians& rep) {
   struct Row {
     const char* label;
     const char* name;
@@ -267,10 +252,7 @@ void print_summary(const SummaryReporter& rep) {
       {"motor on point (M p M~)", "BM_MotorOnPoint", 6},
       {"five-joint chain", "BM_FiveJointChain", 250},
   };
-  auto get = [&](const std::string& n) {
-    auto it = rep.median_ns.find(n);
-    return it == rep.median_ns.end() ? -1.0 : it->second;
-  };
+  auto get = [&](const std::string& n) { return rep.wall(n); };
   std::printf("\nSummary (medians of 5 repetitions, ns per operation, double)\n");
   std::printf("%-28s %12s %14s %10s %10s %s\n", "operation", "specialised", "reference", "speed-up", "target", "");
   for (const Row& r : rows) {
@@ -281,8 +263,7 @@ void print_summary(const SummaryReporter& rep) {
     const bool ok = (r.target_ns == 0 || ns <= r.target_ns) && speedup >= 100;
     std::printf("%-28s %12.2f %14.1f %9.0fx %10s %s\n", r.label, ns, rns, speedup, target, ok ? "ok" : "MISSED");
   }
-  if (auto it = rep.median_per_point.find("BM_MotorOnMillionPoints"); it != rep.median_per_point.end()) {
-    const double ns = it->second;
+  if (const double ns = rep.counter("BM_MotorOnMillionPoints", "ns_per_point"); ns > 0) {
     std::printf("%-28s %12.3f %14s %10s %10s %s\n", "motor on 1e6 points (/pt)", ns, "", "", "<= 1.2",
                 ns <= 1.2 ? "ok" : "MISSED");
   }
@@ -290,19 +271,4 @@ void print_summary(const SummaryReporter& rep) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  bool summary = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--summary") == 0) summary = true;
-    else args.push_back(argv[i]);
-  }
-  int n = static_cast<int>(args.size());
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  if (summary) print_summary(reporter);
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return versor::bench::run(argc, argv, print_summary); }

@@ -7,6 +7,8 @@
 // 1.2× the plain one, and at least 60 hyper-fluid steps (with the warp) per second on one core.
 #include <benchmark/benchmark.h>
 
+#include "../common/summary.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -310,45 +312,25 @@ VERSOR_BENCH(BM_FrameStep)->MinTime(0.1);
 VERSOR_BENCH(BM_FabrikFiveJoints)->Unit(benchmark::kMicrosecond)->MinTime(0.1);
 VERSOR_BENCH(BM_Arm3ClosedForm)->MinTime(0.1);
 
-// Collects the medians while the console reporter prints as usual.
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> median_ms, median_cpu_ms;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      const double t = r.GetAdjustedRealTime();
-      const double to_ms = r.time_unit == benchmark::kMillisecond   ? 1.0
-                           : r.time_unit == benchmark::kMicrosecond ? 1e-3
-                                                                     : 1e-6;
-      median_ms[r.run_name.function_name] = t * to_ms;
-      median_cpu_ms[r.run_name.function_name] = r.GetAdjustedCPUTime() * to_ms;
-    }
-  }
-};
-
-void print_summary(const SummaryReporter& rep) {
-  auto get = [](const std::map<std::string, double>& m, const char* n) {
-    auto it = m.find(n);
-    return it == m.end() ? -1.0 : it->second;
-  };
+void print_summary(const versor::bench::Medians& rep) {
+  // medians in ms, wall and CPU
+  auto get = [&](bool cpu, const char* n) { return (cpu ? rep.cpu(n) : rep.wall(n)) * 1e-6; };
   std::printf("\nSummary (medians of 5 repetitions; wall and CPU time of the one thread: on a shared machine the\n"
               "CPU time is the one-core cost, the wall time includes waiting for the core)\n");
   std::printf("%-44s %10s %10s\n", "", "wall", "CPU");
   auto row = [&](const char* label, const char* name, double scale, const char* unit) {
-    std::printf("%-44s %10.2f %10.2f %s\n", label, get(rep.median_ms, name) * scale, get(rep.median_cpu_ms, name) * scale,
+    std::printf("%-44s %10.2f %10.2f %s\n", label, get(false, name) * scale, get(true, name) * scale,
                 unit);
   };
   row("Field<Drv> 64^3 step (20 sweeps)", "BM_FieldFluidStep64", 1, "ms");
   row("plain float[3] 64^3 step (20 sweeps)", "BM_PlainFluidStep64", 1, "ms");
-  const double ratio = get(rep.median_cpu_ms, "BM_FieldFluidStep64") / get(rep.median_cpu_ms, "BM_PlainFluidStep64");
-  const double wall_ratio = get(rep.median_ms, "BM_FieldFluidStep64") / get(rep.median_ms, "BM_PlainFluidStep64");
+  const double ratio = get(true, "BM_FieldFluidStep64") / get(true, "BM_PlainFluidStep64");
+  const double wall_ratio = get(false, "BM_FieldFluidStep64") / get(false, "BM_PlainFluidStep64");
   std::printf("%-44s %10.3f %10.3f    target <= 1.2  %s\n", "ratio Field / plain", wall_ratio, ratio,
               ratio <= 1.2 ? "ok" : "MISSED");
   row("hyper fluid 32^3 step + warp 1e5 points", "BM_HyperFluidStepAndWarp", 1, "ms");
-  const double sps = 1000.0 / get(rep.median_cpu_ms, "BM_HyperFluidStepAndWarp");
-  const double wall_sps = 1000.0 / get(rep.median_ms, "BM_HyperFluidStepAndWarp");
+  const double sps = 1000.0 / get(true, "BM_HyperFluidStepAndWarp");
+  const double wall_sps = 1000.0 / get(false, "BM_HyperFluidStepAndWarp");
   std::printf("%-44s %10.0f %10.0f    target >= 60   %s\n", "  steps per second", wall_sps, sps, sps >= 60 ? "ok" : "MISSED");
   row("  of which the 32^3 step", "BM_HyperFluidStep32", 1, "ms");
   row("  of which the warp of 1e5 points", "BM_BoostWarp100k", 1, "ms");
@@ -358,19 +340,4 @@ void print_summary(const SummaryReporter& rep) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  bool summary = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--summary") == 0) summary = true;
-    else args.push_back(argv[i]);
-  }
-  int n = static_cast<int>(args.size());
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  if (summary) print_summary(reporter);
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return versor::bench::run(argc, argv, print_summary); }
