@@ -91,7 +91,7 @@ TEST(Chain, JointLimitsAreKept) {
   std::mt19937 rng(13);
   const double limit = 0.6;
   int reached = 0;
-  const int trials = 30;
+  const int trials = 100;
   for (int t = 0; t < trials; ++t) {
     Chain<> c(4);
     for (std::size_t i = 0; i < 4; ++i) {
@@ -113,7 +113,9 @@ TEST(Chain, JointLimitsAreKept) {
     }
   }
   RecordProperty("reached_with_limits", reached);
-  EXPECT_GE(reached, trials * 8 / 10);  // FABRIK with cones is not complete: most, not all
+  // FABRIK with cones is not complete; with restarts from poses inside the cones it reaches ~99% of
+  // targets made by such poses (296 of 300 with this generator), not all: see docs/simulation.md.
+  EXPECT_GE(reached, trials * 97 / 100);
 }
 
 TEST(Chain, EmptyAndDegenerateChains) {

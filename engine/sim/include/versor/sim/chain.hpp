@@ -45,7 +45,8 @@ struct IKResult {
 template <class T>
 struct IKOptions {
   T tolerance = T(sizeof(T) < 8 ? 1e-5 : 1e-11);  // absolute distance (float: 1e-5)
-  int max_iterations = 1000;
+  int max_iterations = 6000;                      // in all, over the restarts
+  int restarts = 96;                              // after a stall (with joint limits)
 };
 
 template <class T = double>
@@ -56,7 +57,14 @@ class Chain {
   using Mot = cga_t::Mot<T>;
 
   explicit Chain(std::size_t n = 0)
-      : joints_(n), links_(n), frames_(n), limits_(n, T(3.14159265358979323846)), p_(n + 1), q_(n + 1), len_(n) {}
+      : joints_(n),
+        links_(n),
+        frames_(n),
+        limits_(n, T(3.14159265358979323846)),
+        p_(n + 1),
+        q_(n + 1),
+        len_(n),
+        best_(n) {}
 
   [[nodiscard]] std::size_t size() const noexcept { return joints_.size(); }
   [[nodiscard]] Frame<T>& joint(std::size_t i) noexcept { return joints_[i]; }
@@ -104,14 +112,33 @@ class Chain {
       backward(root);
       result.iterations = 1;
     } else {
-      for (int it = 0; it < options.max_iterations; ++it) {
-        result.iterations = it + 1;
-        // tip to base: q_n on the target, each q_i on the line to q_{i+1} at its link's length
-        q_[n] = target;
-        for (std::size_t i = n; i-- > 0;) q_[i] = towards(q_[i + 1], p_[i], len_[i]);
-        backward(root);  // base to tip, with the limits; p_ ← the new pose
-        if (detail::length(p_[n] - target) <= options.tolerance) break;
+      // FABRIK; with limits it can stall in a pose whose cones block the way, so a stalled run restarts
+      // from a deterministic pseudo-random pose inside the cones, keeping the best pose found.
+      T best = std::numeric_limits<T>::infinity();
+      int used = 0;
+      for (int attempt = 0; attempt < options.restarts + 1 && used < options.max_iterations; ++attempt) {
+        if (attempt > 0) perturb(static_cast<unsigned>(attempt));
+        T last = std::numeric_limits<T>::infinity();
+        int stalled = 0;
+        for (; used < options.max_iterations; ++used) {
+          // tip to base: q_n on the target, each q_i on the line to q_{i+1} at its link's length
+          q_[n] = target;
+          for (std::size_t i = n; i-- > 0;) q_[i] = towards(q_[i + 1], p_[i], len_[i]);
+          backward(root);  // base to tip, with the limits; p_ ← the new pose
+          const T r = detail::length(p_[n] - target);
+          if (r < best) {
+            best = r;
+            for (std::size_t i = 0; i < n; ++i) best_[i] = joints_[i].rot();
+          }
+          if (r <= options.tolerance) break;
+          stalled = r > last * (T(1) - T(1e-4)) ? stalled + 1 : 0;  // under 0.01% progress
+          last = r;
+          if (stalled > 40) break;
+        }
+        result.iterations = used + 1;
+        if (best <= options.tolerance) break;
       }
+      for (std::size_t i = 0; i < n; ++i) joints_[i].rot(best_[i]);
     }
     fk();
     result.residual = detail::length(end() - target);
@@ -121,6 +148,23 @@ class Chain {
   }
 
  private:
+  // A pose inside the cones: joint i turned by up to 0.9 of its limit about a pseudo-random axis (an LCG
+  // seeded by the attempt, so solves are repeatable); p_ becomes that pose.
+  void perturb(unsigned seed) noexcept {
+    unsigned x = 2654435761u * (seed + 1u);
+    auto next = [&x]() {
+      x = 1664525u * x + 1013904223u;
+      return T(x >> 8) / T(1u << 24) * T(2) - T(1);  // in [−1, 1)
+    };
+    for (std::size_t i = 0; i < size(); ++i) {
+      const Vec axis = unit(Vec(next(), next(), next()));
+      const T reach = std::min(limits_[i], T(3.14159265358979323846));
+      joints_[i].rot(::versor::geo::Gen::rot(axis, T(0.9) * reach * next()));
+    }
+    fk();
+    for (std::size_t i = 0; i < size(); ++i) p_[i] = position(i);
+    p_[size()] = end();
+  }
   static Vec origin_of(const Mot& m) noexcept { return detail::position(cga_t::Pnt<T>(T(0), T(0), T(0), T(1), T(0)).spin(m)); }
   Mot world_of(std::size_t i) const noexcept {
     return i == 0 ? Mot(base_.mot() * joints_[0].mot()) : Mot(frames_[i - 1] * links_[i - 1].mot() * joints_[i].mot());
@@ -191,6 +235,7 @@ class Chain {
   std::vector<T> limits_;
   std::vector<Vec> p_, q_;  // scratch of the solver, allocated here
   std::vector<T> len_;
+  std::vector<Rot> best_;  // the best pose of a solve
 };
 
 }  // namespace versor::sim
