@@ -19,6 +19,13 @@ add_library(versor::engine ALIAS versor_engine)
 target_include_directories(versor_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(versor_engine INTERFACE versor_ga versor_geo)
 
+# engine/ga run-time layer: type-erased values, the dispatch table (split over several files so that
+# none takes long to compile), the expression language. Sources listed in ga/src/runtime/sources.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/ga/src/runtime/sources.cmake)
+add_library(versor_runtime STATIC ${VERSOR_RUNTIME_SOURCES})
+add_library(versor::runtime ALIAS versor_runtime)
+target_link_libraries(versor_runtime PUBLIC versor_engine)
+
 # engine/sim: Frame, Chain, Field and the fluids (header-only).
 add_library(versor_sim INTERFACE)
 add_library(versor::sim ALIAS versor_sim)

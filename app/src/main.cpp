@@ -1,8 +1,10 @@
 // versor: the command-line face of the engine. Sub-commands grow with the issues (run, render, eval,
-// table, check, devices); today: tour.
+// table, check, devices); today: tour, eval, table.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "eval.hpp"
+#include "table.hpp"
 #include "tour.hpp"
 
 int main(int argc, char** argv) {
@@ -10,7 +12,22 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "versor 0.1.0");
   auto* tour = app.add_subcommand("tour", "print worked examples of the algebra (thesis sections 2-3), checked");
+
+  versor::app::EvalOptions eval_options;
+  auto* eval = app.add_subcommand("eval", "evaluate an expression of the algebra (docs/expressions.md)");
+  eval->add_flag("--json", eval_options.json, "print one JSON object: type, grades, coefficients");
+  eval->add_option("--file", eval_options.file, "run the program in this file first");
+  eval->add_option("expression", eval_options.expression, "the expression, e.g. \"point(1,0,0) ^ point(0,1,0)\"");
+
+  versor::app::TableOptions table_options;
+  auto* table = app.add_subcommand("table", "one-operation expressions of named types that make each type (thesis App. A)");
+  table->add_flag("--json", table_options.json, "print a JSON object {type: [expressions]}");
+  table->add_option("--from", table_options.from, "what one operation makes from these types, e.g. Cir,Pnt");
+  table->add_option("type", table_options.type, "only this type");
+
   CLI11_PARSE(app, argc, argv);
   if (*tour) return versor::app::run_tour(std::cout) == 0 ? 0 : 1;
+  if (*eval) return versor::app::run_eval(eval_options, std::cout, std::cerr);
+  if (*table) return versor::app::run_table(table_options, std::cout, std::cerr);
   return 0;
 }

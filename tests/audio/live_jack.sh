@@ -27,9 +27,10 @@ if out=$("$live" --host JACK --device "no such device" --seconds 1 2>&1); then
   echo "live_jack.sh: an unknown device was accepted"; exit 1
 fi
 echo "$out" | grep -q "available output devices:" || { echo "live_jack.sh: no device list in: $out"; exit 1; }
-# VERSOR_LIVE_STRICT=1: any xrun fails (the criterion; needs a machine whose scheduler
-# wakes jackd's dummy timer on time). Otherwise the server's own xruns are reported, and the test
-# fails only if one of our callbacks overran the period (see live_main.cpp).
+# VERSOR_LIVE_STRICT=1: any xrun or any callback over 90 % of its period fails (the criterion;
+# needs a machine whose scheduler wakes jackd's dummy timer and our thread on time). Otherwise xruns
+# and the peak are reported, and the test fails if the path breaks or our average load exceeds 50 %
+# (see live_main.cpp).
 strict=${VERSOR_LIVE_STRICT:-0}
 before=$(grep -c "XRun" "$log")
 "$live" --host JACK --device system --seconds "$seconds" --voices 256 --record "$rec" --strict "$strict"

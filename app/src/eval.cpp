@@ -1,0 +1,43 @@
+// `versor eval`: runs a program of the expression language and prints the value (see eval.hpp).
+#include "eval.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <versor/ga/runtime/evaluator.hpp>
+#include <versor/ga/runtime/format.hpp>
+
+namespace versor::app {
+
+namespace rt = ::versor::ga::runtime;
+
+int run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
+  rt::Session session;
+  rt::Value value;
+  rt::Error error;
+  bool ran = false;
+  const auto run = [&](const std::string& source) {
+    const bool ok = session.run(source, value, error);
+    for (const rt::Error& w : session.warnings()) err << rt::format_error(source, w, "warning");
+    if (!ok) err << rt::format_error(source, error);
+    ran = true;
+    return ok;
+  };
+  if (!options.file.empty()) {
+    std::ifstream in(options.file, std::ios::binary);
+    if (!in) {
+      err << "error: cannot read the file '" << options.file << "'\n";
+      return 1;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!run(text.str())) return 1;
+  }
+  if (!options.expression.empty() || options.file.empty()) {
+    if (!run(options.expression)) return 1;
+  }
+  if (!ran) return 1;
+  out << (options.json ? rt::to_json(value) : rt::to_text(value)) << '\n';
+  return 0;
+}
+
+}  // namespace versor::app

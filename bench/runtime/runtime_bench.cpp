@@ -1,0 +1,192 @@
+// Benchmarks of the run-time layer: ns per product through the dispatch table (product_into on
+// type-erased values), the same product compiled for the types, and the generic sparse product; the
+// `versor table` query for every type; parsing and evaluating a 20-token expression.
+//
+// Inputs are random values in arrays, cycled through, so every iteration does the full work.
+// `--summary` prints a table of medians (5 repetitions) against the targets: dispatched within
+// 3× of compile-time, the table for all types under 2 s, the expression under 5 µs.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+#include <versor/cga.hpp>
+
+#include "versor/ga/runtime/dispatch.hpp"
+#include "versor/ga/runtime/evaluator.hpp"
+#include "versor/ga/runtime/fsm.hpp"
+#include "versor/ga/runtime/registry.hpp"
+
+namespace {
+using namespace versor::cga;
+namespace rt = versor::ga::runtime;
+
+constexpr std::size_t kInputs = 64;
+constexpr std::size_t kMask = kInputs - 1;
+
+template <class X>
+std::vector<X> random_values(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<X> v(kInputs);
+  for (auto& x : v)
+    for (auto& c : x.c) c = u(rng);
+  return v;
+}
+template <class X>
+std::vector<rt::Value> erased(const std::vector<X>& xs) {
+  std::vector<rt::Value> v;
+  for (const auto& x : xs) v.push_back(rt::Value::from(x));
+  return v;
+}
+
+template <class A, class B, class Op>
+void compile_time(benchmark::State& state, Op op) {
+  const auto a = random_values<A>(1), b = random_values<B>(2);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto r = op(a[i & kMask], b[(i * 7) & kMask]);
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+template <class A, class B>
+void dispatched(benchmark::State& state, rt::BinaryOp op) {
+  const auto a = erased(random_values<A>(1)), b = erased(random_values<B>(2));
+  rt::Value out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    rt::product_into(op, a[i & kMask], b[(i * 7) & kMask], out);
+    benchmark::DoNotOptimize(out);
+    ++i;
+  }
+}
+template <class A, class B>
+void generic(benchmark::State& state, rt::BinaryOp op) {
+  const auto a = erased(random_values<A>(1)), b = erased(random_values<B>(2));
+  rt::Value out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    rt::generic_product_into(op, a[i & kMask], b[(i * 7) & kMask], out);
+    benchmark::DoNotOptimize(out);
+    ++i;
+  }
+}
+
+const auto gp = [](const auto& a, const auto& b) { return a * b; };
+const auto wedge = [](const auto& a, const auto& b) { return a ^ b; };
+const auto lc = [](const auto& a, const auto& b) { return a <= b; };
+
+void BM_Compiled_PntWedgePnt(benchmark::State& s) { compile_time<Pnt, Pnt>(s, wedge); }
+void BM_Dispatched_PntWedgePnt(benchmark::State& s) { dispatched<Pnt, Pnt>(s, rt::BinaryOp::outer); }
+void BM_Generic_PntWedgePnt(benchmark::State& s) { generic<Pnt, Pnt>(s, rt::BinaryOp::outer); }
+void BM_Compiled_MotMulMot(benchmark::State& s) { compile_time<Mot, Mot>(s, gp); }
+void BM_Dispatched_MotMulMot(benchmark::State& s) { dispatched<Mot, Mot>(s, rt::BinaryOp::geometric); }
+void BM_Generic_MotMulMot(benchmark::State& s) { generic<Mot, Mot>(s, rt::BinaryOp::geometric); }
+void BM_Compiled_ParMulPar(benchmark::State& s) { compile_time<Par, Par>(s, gp); }
+void BM_Dispatched_ParMulPar(benchmark::State& s) { dispatched<Par, Par>(s, rt::BinaryOp::geometric); }
+void BM_Generic_ParMulPar(benchmark::State& s) { generic<Par, Par>(s, rt::BinaryOp::geometric); }
+void BM_Compiled_InfLcCir(benchmark::State& s) { compile_time<Inf, Cir>(s, lc); }
+void BM_Dispatched_InfLcCir(benchmark::State& s) { dispatched<Inf, Cir>(s, rt::BinaryOp::left_contraction); }
+void BM_Generic_InfLcCir(benchmark::State& s) { generic<Inf, Cir>(s, rt::BinaryOp::left_contraction); }
+void BM_Compiled_MotMulPnt(benchmark::State& s) { compile_time<Mot, Pnt>(s, gp); }
+void BM_Dispatched_MotMulPnt(benchmark::State& s) { dispatched<Mot, Pnt>(s, rt::BinaryOp::geometric); }
+void BM_Generic_MotMulPnt(benchmark::State& s) { generic<Mot, Pnt>(s, rt::BinaryOp::geometric); }
+BENCHMARK(BM_Compiled_PntWedgePnt);
+BENCHMARK(BM_Dispatched_PntWedgePnt);
+BENCHMARK(BM_Generic_PntWedgePnt);
+BENCHMARK(BM_Compiled_MotMulMot);
+BENCHMARK(BM_Dispatched_MotMulMot);
+BENCHMARK(BM_Generic_MotMulMot);
+BENCHMARK(BM_Compiled_ParMulPar);
+BENCHMARK(BM_Dispatched_ParMulPar);
+BENCHMARK(BM_Generic_ParMulPar);
+BENCHMARK(BM_Compiled_InfLcCir);
+BENCHMARK(BM_Dispatched_InfLcCir);
+BENCHMARK(BM_Generic_InfLcCir);
+BENCHMARK(BM_Compiled_MotMulPnt);
+BENCHMARK(BM_Dispatched_MotMulPnt);
+BENCHMARK(BM_Generic_MotMulPnt);
+
+// `versor table` for all types: every producer of every named type.
+void BM_TableAllTypes(benchmark::State& state) {
+  for (auto _ : state) {
+    std::size_t n = 0;
+    for (int t = 0; t < rt::type_count; ++t) n += rt::producers(t).size();
+    benchmark::DoNotOptimize(n);
+  }
+}
+BENCHMARK(BM_TableAllTypes)->Unit(benchmark::kMillisecond);
+
+// 20 tokens: point ( - 1 , 2 , 3 ) ^ point ( 0 , 1 , 0 ) ^ ni — parsed and evaluated each time.
+constexpr const char* kExpression = "point(-1, 2, 3) ^ point(0, 1, 0) ^ ni";
+void BM_Eval20Tokens(benchmark::State& state) {
+  rt::Session session;
+  rt::Value v;
+  rt::Error e;
+  for (auto _ : state) {
+    if (!session.run(kExpression, v, e)) state.SkipWithError("evaluation failed");
+    benchmark::DoNotOptimize(v);
+  }
+}
+BENCHMARK(BM_Eval20Tokens);
+
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ns;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& r : runs) {
+      if (r.aggregate_name != "median") continue;
+      const double scale = r.time_unit == benchmark::kMillisecond ? 1e6 : r.time_unit == benchmark::kMicrosecond ? 1e3 : 1.0;
+      median_ns[r.run_name.function_name] = r.GetAdjustedRealTime() * scale;
+    }
+  }
+};
+
+void print_summary(const SummaryReporter& rep) {
+  const auto get = [&](const std::string& n) {
+    const auto it = rep.median_ns.find(n);
+    return it == rep.median_ns.end() ? -1.0 : it->second;
+  };
+  std::printf("\nSummary (medians of 5 repetitions, ns per operation, double)\n");
+  std::printf("%-14s %10s %11s %9s %8s %7s\n", "product", "compiled", "dispatched", "generic", "ratio", "<= 3x");
+  for (const char* p : {"PntWedgePnt", "MotMulMot", "ParMulPar", "InfLcCir", "MotMulPnt"}) {
+    const double c = get(std::string("BM_Compiled_") + p), d = get(std::string("BM_Dispatched_") + p),
+                 g = get(std::string("BM_Generic_") + p);
+    const double ratio = c > 0 ? d / c : 0;
+    std::printf("%-14s %10.2f %11.2f %9.1f %7.2fx %7s\n", p, c, d, g, ratio, ratio <= 3 ? "ok" : "MISSED");
+  }
+  const double table = get("BM_TableAllTypes"), expr = get("BM_Eval20Tokens");
+  std::printf("%-34s %12.3f ms   target < 2000 ms  %s\n", "versor table, all types", table / 1e6,
+              table < 2e9 ? "ok" : "MISSED");
+  std::printf("%-34s %12.3f us   target < 5 us     %s\n", "20-token expression (parse+eval)", expr / 1e3,
+              expr < 5e3 ? "ok" : "MISSED");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool summary = false;
+  std::vector<char*> args;
+  static char repetitions[] = "--benchmark_repetitions=5";
+  static char aggregates[] = "--benchmark_report_aggregates_only=true";
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--summary") == 0) summary = true;
+    else args.push_back(argv[i]);
+  }
+  if (summary) {
+    args.push_back(repetitions);
+    args.push_back(aggregates);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  if (summary) print_summary(reporter);
+  benchmark::Shutdown();
+  return 0;
+}

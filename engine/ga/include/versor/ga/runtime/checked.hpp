@@ -1,0 +1,33 @@
+// Checked operations of run-time values, composed of dispatched products: they report failure instead
+// of returning infinities or NaN.
+//
+//     inverse:  A⁻¹ = Ã / ⟨AÃ⟩₀ when AÃ is a scalar (versors, blades); otherwise Hitzer & Sangwine's n = 5
+//               form  A⁻¹ = N / ⟨AN⟩₀,  N = Ā Â Ã m₁₄(A Ā Â Ã)   (inverse.hpp). Fails when the scalar
+//               denominator is 0 or below 4096 ε · max|A| · max|N|.
+//     exp:      exp(A) by scaling and squaring of the Taylor series (any A; the garden's exact forms are
+//               used for the generator types by the language, functions.cpp).
+//     finite:   every coefficient is finite.
+//
+//     Value inv;
+//     std::string why;
+//     if (!inverse_checked(a, inv, why)) report(why);   // "... is not invertible"
+#pragma once
+
+#include <string>
+
+#include "versor/ga/runtime/value.hpp"
+
+namespace versor::ga::runtime {
+
+[[nodiscard]] bool inverse_checked(const Value& a, Value& out, std::string& why);
+[[nodiscard]] bool exp_series(const Value& a, Value& out, std::string& why);
+[[nodiscard]] bool is_finite(const Value& a) noexcept;
+// max |coefficient|
+[[nodiscard]] double max_abs(const Value& a) noexcept;
+// The grade of a value whose blades all have one grade, or -1.
+[[nodiscard]] int homogeneous_grade(const Value& a) noexcept;
+// The garden's meet (meet.hpp): undual(A* ∧ B*), with A* = A for dual-form types (grade 1; grade 2 with
+// the blades of a dual line, not only directions) and dual(A) otherwise. Fails on mixed grades.
+[[nodiscard]] bool meet_values(const Value& a, const Value& b, Value& out, std::string& why);
+
+}  // namespace versor::ga::runtime

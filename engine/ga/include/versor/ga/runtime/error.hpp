@@ -1,0 +1,42 @@
+// Errors of the expression language: what went wrong and where (a byte offset into the source).
+//
+//     format_error(source, error) =
+//         error: unknown name 'pnt' (did you mean 'point'?)
+//           p = pnt(1, 2, 3)
+//               ^~~
+// The caret sits under the column of the offset (counted in bytes from the start of its line), followed
+// by '~' for the rest of the span. Multi-line sources show the line the error is on, with "line N, ".
+//
+//     Error e{"unexpected ')'", 4, 1};
+//     std::cerr << format_error("1 + )", e);
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace versor::ga::runtime {
+
+struct Error {
+  std::string message;
+  std::size_t offset = 0;  // byte offset of the culprit in the source
+  std::size_t length = 1;  // its length in bytes (at least one caret)
+};
+
+// 1-based line and column of a byte offset.
+struct SourcePosition {
+  std::size_t line = 1;
+  std::size_t column = 1;
+};
+[[nodiscard]] SourcePosition position_of(std::string_view source, std::size_t offset) noexcept;
+
+// "error: <message>" (with "line N, column C: " for multi-line sources), the source line, the caret.
+[[nodiscard]] std::string format_error(std::string_view source, const Error& error, std::string_view kind = "error");
+
+// The candidate nearest to `name` by edit distance (case-insensitive ties broken by order), or empty when
+// none is close enough (distance 0 for names of 1–2 letters, 1 for 3–4, else max(2, |name| / 3)). A
+// candidate "Ns::f" also matches by its part after "::" (one extra edit).
+[[nodiscard]] std::string_view nearest_name(std::string_view name, const std::string_view* candidates,
+                                            std::size_t count) noexcept;
+
+}  // namespace versor::ga::runtime

@@ -1,0 +1,60 @@
+// The evaluator of the expression language: a session with variables that runs programs.
+//
+//     number → Sca;   e1 e2 e3 no ni → the basis vectors;  E = no∧ni;  I = e1∧e2∧e3∧no∧ni;  I3; pi
+//     a * b  geometric     a ^ b  outer     a <= b  left contraction     a % b  commutator
+//     a + b, a - b  sum over the union of blades      a / b = a b⁻¹ (an error when b is not invertible)
+//     -a  negate    ~a  reverse    !a  inverse (an error when not invertible)
+//     f(args)       a function (functions.hpp), resolved by the argument types
+//     name = expr;  assigns a variable of the session; the value of a program is its last statement's
+//
+// Errors name what and where (error.hpp): unknown names suggest the nearest known one; a function
+// given types it does not take lists the ones it takes; non-finite results are errors, never NaN. The
+// session is unchanged by a program that fails. Warnings (C++ precedence of ^ and <=) are kept in
+// `warnings()`. Nodes are evaluated in order, without recursion, so no input overflows the stack.
+//
+//     Session s;
+//     Value v;
+//     Error e;
+//     if (!s.run("p = point(1, 0, 0); q = point(0, 1, 0); p ^ q", v, e)) std::cerr << format_error(src, e);
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "versor/ga/runtime/error.hpp"
+#include "versor/ga/runtime/parser.hpp"
+#include "versor/ga/runtime/value.hpp"
+
+namespace versor::ga::runtime {
+
+class Session {
+ public:
+  Session();
+  // Parses and evaluates source; the value of its last statement in `result`.
+  [[nodiscard]] bool run(std::string_view source, Value& result, Error& error);
+  [[nodiscard]] const std::vector<Error>& warnings() const noexcept { return program_.warnings; }
+
+  void set(std::string_view name, const Value& v);
+  [[nodiscard]] const Value* get(std::string_view name) const noexcept;
+  void clear() noexcept { variables_.clear(); }
+
+  // Every name a program can use (constants, variables, functions): the candidates for suggestions.
+  [[nodiscard]] std::vector<std::string_view> known_names() const;
+
+ private:
+  bool evaluate_statement(const Statement& st, int first, Value& result, Error& error);
+  bool evaluate_node(int index, Error& error);
+
+  Program program_;
+  std::vector<Value> values_;  // per node
+  std::vector<std::pair<std::string, Value>> variables_;
+  std::vector<std::pair<std::string, Value>> pending_;  // assignments of the running program
+  std::string why_;
+};
+
+// The constants of the language by name: nullptr when unknown.
+[[nodiscard]] const Value* constant(std::string_view name) noexcept;
+
+}  // namespace versor::ga::runtime

@@ -1,0 +1,32 @@
+// The thesis's "finite state machine" queries (§6.4.3, Appendix A): types are states, one operation an
+// edge.
+//
+//     producers(T):   every one-operation expression X op Y of named types (X, Y ≠ Sca; op ∈ {*, ^, <=};
+//                     both orders) whose result blade set is T's, in the thesis's notation "Pss*Sph",
+//                     "Par<=Cir", "Pnt^Pnt", ordered by left type, right type, operation (registry order)
+//     products_from(types): everything one operation (*, ^, <=, % on every ordered pair of the given types,
+//                     each type with itself too; dual and undual of each) makes, with the result
+//                     (named type or blade set), empty results left out
+//
+// All answers come from the dispatch table's result sets: no products are computed.
+//
+//     for (auto& e : producers(type_index("Lin"))) std::cout << e << '\n';      // "Pnt^Flp", ...
+//     auto made = products_from({type_index("Cir"), type_index("Pnt")});         // {"Cir^Pnt", Sph set}, ...
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "versor/ga/blade.hpp"
+
+namespace versor::ga::runtime {
+
+[[nodiscard]] std::vector<std::string> producers(int type);
+
+struct Production {
+  std::string expression;  // "Cir^Pnt", "dual(Cir)"
+  BladeSet result = 0;
+};
+[[nodiscard]] std::vector<Production> products_from(const std::vector<int>& types);
+
+}  // namespace versor::ga::runtime

@@ -1,0 +1,243 @@
+// The algebra's functions in the language (dual, undual, inv, rev, grade, exp, log, norms, sandwiches,
+// meet, plunge, Op::project, numbers) and the constructors (point, vec, biv, dls, dlp, dll, trs, rot, mot,
+// dil, trv, bst, and every named type from all its coefficients).
+#include <cmath>
+#include <string>
+#include <versor/cga.hpp>
+
+#include "binding.hpp"
+#include "versor/ga/runtime/checked.hpp"
+#include "versor/ga/runtime/dispatch.hpp"
+
+namespace versor::ga::runtime::binding {
+namespace {
+
+namespace cga = ::versor::cga;
+namespace Gen = ::versor::geo::Gen;
+namespace Round = ::versor::geo::Round;
+namespace Flat = ::versor::geo::Flat;
+using cga::Biv;
+using cga::Bst;
+using cga::Dil;
+using cga::Dll;
+using cga::Drv;
+using cga::Mnk;
+using cga::Mot;
+using cga::Par;
+using cga::Pnt;
+using cga::Rot;
+using cga::Tnv;
+using cga::Trs;
+using cga::Trv;
+using cga::Vec;
+
+#define VERSOR_FN(...) overload([] __VA_ARGS__)
+
+Checked fail(std::string why) { return {Value{}, std::move(why)}; }
+Checked ok(const Value& v) { return {v, {}}; }
+
+// Empty when A Ã = 1 (a unit versor), else the reason.
+std::string unit_versor_problem(const Value& a) {
+  const Value n = product(BinaryOp::geometric, a, unary(UnaryOp::reverse, a));
+  const double s = n.get(0);
+  const double off = max_abs(grade_part(n, ~1u));
+  if (std::abs(s - 1) <= 1e-9 && off <= 1e-9) return {};
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.6g", s);
+  if (off > 1e-9) return "the log of a non-versor (A~A is not a scalar)";
+  return std::string("the log of a non-versor (A~A = ") + buf + "; log needs a unit versor, A~A = 1: normalise it first)";
+}
+
+template <class X, class F>
+Checked log_of(const X& x, F&& f) {
+  const Value v = Value::from(x);
+  if (std::string why = unit_versor_problem(v); !why.empty()) return fail(why);
+  return ok(Value::from(f(x)));
+}
+
+Checked inverse_of(const Value& a) {
+  Value out;
+  std::string why;
+  if (!inverse_checked(a, out, why)) return fail(why);
+  return ok(out);
+}
+
+Value sandwich_of(const Value& v, const Value& x) {
+  return product(BinaryOp::geometric, product(BinaryOp::geometric, v, x), unary(UnaryOp::reverse, v));
+}
+
+// The blades of s only (the rest dropped): spin and reflect keep the type of what they move.
+Value keep_blades(const Value& x, BladeSet s) {
+  Value r = Value::zero(s);
+  for (int k = 0; k < r.size; ++k) r.c[static_cast<std::size_t>(k)] = x.get(r.blade_at(k));
+  return r;
+}
+
+Checked number_result(double r, const char* what) {
+  if (!std::isfinite(r)) return fail(std::string(what) + " has no finite result for this input");
+  return ok(Value::scalar(r));
+}
+
+// The named type T from all its coefficients: Pnt(1, 2, 3, 1, 7).
+template <int T>
+bool from_coefficients(const Value* args, Value& out, std::string&) {
+  out = Value::zero(type_set(T));
+  for (int k = 0; k < out.size; ++k) out.c[static_cast<std::size_t>(k)] = args[k].get(0);
+  return true;
+}
+
+}  // namespace
+
+void add_algebra_functions(std::vector<Function>& out) {
+  out.push_back({"dual", "A I⁻¹ = −A I (I = e1∧e2∧e3∧no∧ni)",
+                 {VERSOR_FN((const Value& a) { return unary(UnaryOp::dual, a); })}});
+  out.push_back({"undual", "A I", {VERSOR_FN((const Value& a) { return unary(UnaryOp::undual, a); })}});
+  for (const char* name : {"rev", "reverse"})
+    out.push_back({name, "the reverse Ã (also ~A)", {VERSOR_FN((const Value& a) { return unary(UnaryOp::reverse, a); })}});
+  out.push_back({"involute", "grade involution Â: (−1)^k on grade k",
+                 {VERSOR_FN((const Value& a) { return unary(UnaryOp::involute, a); })}});
+  out.push_back({"conjugate", "Clifford conjugate Ā: (−1)^{k(k+1)/2}",
+                 {VERSOR_FN((const Value& a) { return unary(UnaryOp::conjugate, a); })}});
+  for (const char* name : {"inv", "inverse"})
+    out.push_back({name, "A⁻¹ (also !A); an error when A is not invertible", {VERSOR_FN((const Value& a) { return inverse_of(a); })}});
+  out.push_back({"grade", "⟨A⟩_k, k = 0..5",
+                 {VERSOR_FN((const Value& a, double k) {
+                   if (k != std::floor(k) || k < 0 || k > 5) return fail("k must be a whole number from 0 to 5");
+                   return ok(grade_part(a, 1u << static_cast<unsigned>(k)));
+                 })}});
+  out.push_back({"scalar", "⟨A⟩₀ as a number", {VERSOR_FN((const Value& a) { return a.get(0); })}});
+  out.push_back({"norm2", "⟨A Ã⟩₀ (signed)", {VERSOR_FN((const Value& a) {
+                   return product(BinaryOp::geometric, a, unary(UnaryOp::reverse, a)).get(0);
+                 })}});
+  out.push_back({"norm", "√|⟨A Ã⟩₀|", {VERSOR_FN((const Value& a) {
+                   return std::sqrt(std::abs(product(BinaryOp::geometric, a, unary(UnaryOp::reverse, a)).get(0)));
+                 })}});
+  out.push_back({"unit", "A / norm(A); an error when the norm is 0", {VERSOR_FN((const Value& a) {
+                   const double n = std::sqrt(std::abs(product(BinaryOp::geometric, a, unary(UnaryOp::reverse, a)).get(0)));
+                   if (!(n > 0) || !std::isfinite(n)) return fail("the norm is 0");
+                   return ok(scale(a, 1 / n));
+                 })}});
+  out.push_back({"exp", "exp(A): exact for Biv (Gen::rot), Drv, Dll (Gen::mot), Mnk, Tnv, Par; a series otherwise",
+                 {VERSOR_FN((double x) { return number_result(std::exp(x), "exp"); }),
+                  VERSOR_FN((const Biv& b) { return Gen::rot(b); }), VERSOR_FN((const Drv& d) { return Gen::trs(d); }),
+                  VERSOR_FN((const Mnk& g) { return Gen::dil(g); }), VERSOR_FN((const Tnv& t) { return Gen::trv(t); }),
+                  VERSOR_FN((const Dll& l) { return Gen::mot(l); }), VERSOR_FN((const Par& p) { return Gen::exp(p); }),
+                  VERSOR_FN((const Value& a) {
+                    Value r;
+                    std::string why;
+                    if (!exp_series(a, r, why)) return fail(why);
+                    return ok(r);
+                  })}});
+  out.push_back({"log", "the generator of a unit versor (Gen::log): Rot, Trs, Mot, Dil, Trv, Bst; ln of a positive number",
+                 {VERSOR_FN((double x) {
+                    if (!(x > 0)) return fail("the log of a non-positive number");
+                    return number_result(std::log(x), "log");
+                  }),
+                  VERSOR_FN((const Rot& r) { return log_of(r, [](const Rot& x) { return Gen::log(x); }); }),
+                  VERSOR_FN((const Trs& r) { return log_of(r, [](const Trs& x) { return Gen::log(x); }); }),
+                  VERSOR_FN((const Dil& r) { return log_of(r, [](const Dil& x) { return Gen::log(x); }); }),
+                  VERSOR_FN((const Trv& r) { return log_of(r, [](const Trv& x) { return Gen::log(x); }); }),
+                  VERSOR_FN((const Mot& r) { return log_of(r, [](const Mot& x) { return Gen::log(x); }); }),
+                  VERSOR_FN((const Bst& r) { return log_of(r, [](const Bst& x) { return Gen::log(x); }); })}});
+  out.push_back({"spin", "V X Ṽ in X's type (Op::sp): X transformed by the unit versor V",
+                 {VERSOR_FN((const Value& x, const Value& v) { return keep_blades(sandwich_of(v, x), x.set); })}});
+  out.push_back({"sandwich", "V X Ṽ, every blade it reaches", {VERSOR_FN((const Value& v, const Value& x) { return sandwich_of(v, x); })}});
+  out.push_back({"reflect", "V X̂ Ṽ in X's type (Op::re): X reflected in the unit versor V",
+                 {VERSOR_FN((const Value& x, const Value& v) {
+                   return keep_blades(sandwich_of(v, unary(UnaryOp::involute, x)), x.set);
+                 })}});
+  out.push_back({"meet", "undual(A* ∧ B*): the intersection, in direct form", {VERSOR_FN((const Value& a, const Value& b) {
+                   Value r;
+                   std::string why;
+                   if (!meet_values(a, b, r, why)) return fail(why);
+                   return ok(r);
+                 })}});
+  out.push_back({"plunge", "S1 ∧ S2 (∧ S3): the round orthogonal to the dual spheres",
+                 {VERSOR_FN((const Value& a, const Value& b) { return product(BinaryOp::outer, a, b); }),
+                  VERSOR_FN((const Value& a, const Value& b, const Value& c) {
+                    return product(BinaryOp::outer, product(BinaryOp::outer, a, b), c);
+                  })}});
+  out.push_back({"Op::project", "(A⌋B) B⁻¹: the part of A in B", {VERSOR_FN((const Value& a, const Value& b) {
+                   const Checked bi = inverse_of(b);
+                   if (!bi.error.empty()) return bi;
+                   return ok(product(BinaryOp::geometric, product(BinaryOp::left_contraction, a, b), bi.value));
+                 })}});
+  out.push_back({"Op::reject", "(A∧B) B⁻¹: the part of A outside B", {VERSOR_FN((const Value& a, const Value& b) {
+                   const Checked bi = inverse_of(b);
+                   if (!bi.error.empty()) return bi;
+                   return ok(product(BinaryOp::geometric, product(BinaryOp::outer, a, b), bi.value));
+                 })}});
+  out.push_back({"dual_euclidean", "A I₃⁻¹ (I₃ = e1∧e2∧e3)", {VERSOR_FN((const Value& a) {
+                   return product(BinaryOp::geometric, a, Value::blade(7, -1));
+                 })}});
+  out.push_back({"undual_euclidean", "A I₃", {VERSOR_FN((const Value& a) { return product(BinaryOp::geometric, a, Value::blade(7)); })}});
+  // Numbers.
+  out.push_back({"sqrt", "√x of a number ≥ 0", {VERSOR_FN((double x) {
+                   if (x < 0) return fail("sqrt of a negative number");
+                   return ok(Value::scalar(std::sqrt(x)));
+                 })}});
+  out.push_back({"sin", "", {VERSOR_FN((double x) { return std::sin(x); })}});
+  out.push_back({"cos", "", {VERSOR_FN((double x) { return std::cos(x); })}});
+  out.push_back({"tan", "", {VERSOR_FN((double x) { return number_result(std::tan(x), "tan"); })}});
+  out.push_back({"atan2", "", {VERSOR_FN((double y, double x) { return std::atan2(y, x); })}});
+  out.push_back({"abs", "", {VERSOR_FN((double x) { return std::abs(x); })}});
+}
+
+void add_constructor_functions(std::vector<Function>& out) {
+  out.push_back({"point", "up(x) = no + x + ½|x|² ni (Round::null)",
+                 {VERSOR_FN((double x, double y, double z) { return cga::point(x, y, z); }),
+                  VERSOR_FN((const Vec& v) { return cga::point(v); })}});
+  out.push_back({"vec", "x e1 + y e2 + z e3", {VERSOR_FN((double x, double y, double z) { return Vec(x, y, z); })}});
+  out.push_back({"biv", "a e12 + b e13 + c e23", {VERSOR_FN((double a, double b, double c) { return Biv(a, b, c); })}});
+  out.push_back({"dls", "dual sphere up(c) − ½ r² ni (centre x, y, z; radius r)",
+                 {VERSOR_FN((double x, double y, double z, double r) { return Round::dls(Vec(x, y, z), r); }),
+                  VERSOR_FN((const Pnt& c, double r) { return Round::dls(c, r); })}});
+  out.push_back({"dlp", "dual plane n + d ni (normal nx, ny, nz; distance d)",
+                 {VERSOR_FN((double x, double y, double z, double d) { return Flat::plane(Vec(x, y, z), d); })}});
+  out.push_back({"dll", "dual line through the origin (or the point px, py, pz) with direction dx, dy, dz",
+                 {VERSOR_FN((double x, double y, double z) {
+                    return Dll(ga::dual(Flat::line(cga::point(0, 0, 0), Vec(x, y, z))));
+                  }),
+                  VERSOR_FN((double x, double y, double z, double px, double py, double pz) {
+                    return Dll(ga::dual(Flat::line(cga::point(px, py, pz), Vec(x, y, z))));
+                  })}});
+  out.push_back({"trs", "translator by (x, y, z) (Gen::trs)",
+                 {VERSOR_FN((double x, double y, double z) { return Gen::trs(Vec(x, y, z)); }),
+                  VERSOR_FN((const Vec& v) { return Gen::trs(v); })}});
+  out.push_back({"rot", "rotor by angle about the axis (ax, ay, az) (Gen::rot), or exp(B)",
+                 {VERSOR_FN((double x, double y, double z, double angle) {
+                    const double n = std::sqrt(x * x + y * y + z * z);
+                    if (!(n > 0)) return fail("the axis is zero");
+                    return ok(Value::from(Gen::rot(Vec(x / n, y / n, z / n), angle)));
+                  }),
+                  VERSOR_FN((const Biv& b) { return Gen::rot(b); })}});
+  out.push_back({"mot", "motor exp(L) of a dual line (Gen::mot)", {VERSOR_FN((const Dll& l) { return Gen::mot(l); })}});
+  out.push_back({"dil", "dilator by s about the origin (or the point c) (Gen::dil)",
+                 {VERSOR_FN((double s) {
+                    if (!(s > 0)) return fail("the scale must be positive");
+                    return ok(Value::from(Gen::dil(s)));
+                  }),
+                  VERSOR_FN((const Pnt& c, double s) {
+                    if (!(s > 0)) return fail("the scale must be positive");
+                    return ok(Value::from(Gen::dil(c, s)));
+                  })}});
+  out.push_back({"trv", "transversor 1 + no∧t (Gen::trv)",
+                 {VERSOR_FN((double x, double y, double z) { return Gen::trv(Vec(x, y, z)); }),
+                  VERSOR_FN((const Vec& v) { return Gen::trv(v); })}});
+  out.push_back({"bst", "boost exp(P) of a point pair (Gen::bst)", {VERSOR_FN((const Par& p) { return Gen::bst_checked(p); })}});
+  // Every named type from all its coefficients, in the type's blade order (docs/algebra.md).
+  [&]<std::size_t... T>(std::index_sequence<T...>) {
+    (
+        [&] {
+          Overload o;
+          o.count = static_cast<std::uint8_t>(set_size(type_set(T)));
+          for (std::size_t i = 0; i < o.count; ++i) o.params[i] = param_number;
+          o.impl = &from_coefficients<static_cast<int>(T)>;
+          out.push_back({type_name(T), "the named type from all its coefficients", {o}});
+          if (type_long_name(T) != type_name(T)) out.push_back({type_long_name(T), "", {o}});
+        }(),
+        ...);
+  }(std::make_index_sequence<type_count>{});
+}
+
+}  // namespace versor::ga::runtime::binding

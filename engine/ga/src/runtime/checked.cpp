@@ -1,0 +1,125 @@
+// Checked inverse, exponential series, finiteness and meet of run-time values (see checked.hpp).
+#include "versor/ga/runtime/checked.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "versor/ga/runtime/dispatch.hpp"
+#include "versor/ga/runtime/registry.hpp"
+
+namespace versor::ga::runtime {
+
+bool is_finite(const Value& a) noexcept {
+  for (int k = 0; k < a.size; ++k)
+    if (!std::isfinite(a.c[static_cast<std::size_t>(k)])) return false;
+  return true;
+}
+
+double max_abs(const Value& a) noexcept {
+  double m = 0;
+  for (int k = 0; k < a.size; ++k) m = std::max(m, std::abs(a.c[static_cast<std::size_t>(k)]));
+  return m;
+}
+
+int homogeneous_grade(const Value& a) noexcept {
+  int g = -1;
+  for (Mask m = 0; m < max_blades; ++m)
+    if (contains(a.set, m)) {
+      if (g < 0) g = grade(m);
+      else if (g != grade(m)) return -1;
+    }
+  return g;
+}
+
+namespace {
+// Negate grades 1 and 4 (Hitzer & Sangwine's m₁₄).
+Value negate_1_4(const Value& a) noexcept {
+  Value r = a;
+  std::size_t k = 0;
+  for (Mask m : detail::canonical_masks)
+    if (contains(a.set, m)) {
+      if (grade(m) == 1 || grade(m) == 4) r.c[k] = -r.c[k];
+      ++k;
+    }
+  return r;
+}
+}  // namespace
+
+bool inverse_checked(const Value& a, Value& out, std::string& why) {
+  const double scale_a = max_abs(a);
+  const double eps = std::numeric_limits<double>::epsilon() * 4096;
+  if (!(scale_a > 0) || !is_finite(a)) {
+    why = "0 is not invertible";
+    if (scale_a > 0) why = "a value with non-finite coefficients is not invertible";
+    return false;
+  }
+  const Value rev = unary(UnaryOp::reverse, a);
+  const Value n = product(BinaryOp::geometric, a, rev);
+  // Versor route: A Ã is a scalar.
+  const double s = n.get(0);
+  const double off = max_abs(grade_part(n, ~1u));
+  if (off <= eps * scale_a * scale_a && std::abs(s) > eps * scale_a * scale_a) {
+    out = scale(rev, 1.0 / s);
+    return is_finite(out) || (why = "the inverse overflows", false);
+  }
+  // General route (n = 5).
+  const Value cir = product(BinaryOp::geometric,
+                            product(BinaryOp::geometric, unary(UnaryOp::conjugate, a), unary(UnaryOp::involute, a)), rev);
+  const Value num = product(BinaryOp::geometric, cir, negate_1_4(product(BinaryOp::geometric, a, cir)));
+  const double den = product(BinaryOp::geometric, a, num).get(0);
+  if (!(std::abs(den) > eps * scale_a * max_abs(num)) || !std::isfinite(den)) {
+    why = "it is not invertible (the denominator of its inverse is 0)";
+    return false;
+  }
+  out = scale(num, 1.0 / den);
+  if (!is_finite(out)) {
+    why = "the inverse overflows";
+    return false;
+  }
+  return true;
+}
+
+bool exp_series(const Value& a, Value& out, std::string& why) {
+  double norm1 = 0;
+  for (int k = 0; k < a.size; ++k) norm1 += std::abs(a.c[static_cast<std::size_t>(k)]);
+  if (!std::isfinite(norm1) || norm1 > 700) {
+    why = "exp overflows (coefficients too large)";
+    return false;
+  }
+  int squarings = 0;
+  while (norm1 > 0.5 && squarings < 64) {
+    norm1 *= 0.5;
+    ++squarings;
+  }
+  const Value x = scale(a, std::ldexp(1.0, -squarings));
+  Value term = Value::scalar(1), sum = Value::scalar(1);
+  for (int k = 1; k <= 24; ++k) {
+    term = scale(product(BinaryOp::geometric, term, x), 1.0 / k);
+    sum = add(sum, term);
+  }
+  for (int k = 0; k < squarings; ++k) sum = product(BinaryOp::geometric, sum, sum);
+  if (!is_finite(sum)) {
+    why = "exp overflows";
+    return false;
+  }
+  out = sum;
+  return true;
+}
+
+bool meet_values(const Value& a, const Value& b, Value& out, std::string& why) {
+  const auto dual_form = [](const Value& x, int g) {
+    const bool dual_line = g == 2 && (x.set & ~cga_sets::Dll) == 0 && (x.set & ~cga_sets::Drv) != 0;
+    return (g == 1 || dual_line) ? x : unary(UnaryOp::dual, x);
+  };
+  const int ga = homogeneous_grade(a), gb = homogeneous_grade(b);
+  if (ga < 0 || gb < 0) {
+    why = "meet takes elements of one grade (a sphere, plane, circle, line, ...); got " +
+          set_name(ga < 0 ? a.set : b.set);
+    return false;
+  }
+  out = unary(UnaryOp::undual, product(BinaryOp::outer, dual_form(a, ga), dual_form(b, gb)));
+  return true;
+}
+
+}  // namespace versor::ga::runtime

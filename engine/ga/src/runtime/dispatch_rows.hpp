@@ -1,0 +1,70 @@
+// The rows of the dispatch table (private to engine/ga/src/runtime): Row<op, L>::entries holds, for the
+// named type L on the left and every named type R on the right, the compile-time product L op R.
+//
+//     Row<op, L>::entries[R] = { kernel<P, set(L), set(R)>, ProductPlan<CGA, P, set(L), set(R)>::result, … }
+//
+// The definition (dispatch_row_impl.hpp) is instantiated explicitly, a few rows per translation unit
+// (dispatch_<op>_<k>.cpp), so that no file takes long to compile; dispatch.cpp only takes addresses.
+#pragma once
+
+#include <array>
+
+#include "versor/ga/plan.hpp"
+#include "versor/ga/runtime/dispatch.hpp"
+#include "versor/ga/runtime/registry.hpp"
+
+namespace versor::ga::runtime::detail {
+
+[[nodiscard]] constexpr Product product_of(BinaryOp op) noexcept {
+  switch (op) {
+    case BinaryOp::geometric: return Product::geometric;
+    case BinaryOp::outer: return Product::outer;
+    case BinaryOp::left_contraction: return Product::left_contraction;
+    case BinaryOp::commutator: return Product::commutator;
+  }
+  return Product::geometric;
+}
+
+template <int Op, int L>
+struct Row {
+  static const std::array<BinaryEntry, type_count> entries;
+};
+static_assert(type_count == 29, "versor: the explicit instantiations below list 29 rows per operation");
+
+// Every row is instantiated explicitly in one dispatch_<op>_<k>.cpp (declared here for the others).
+// clang-format off
+extern template struct Row<0, 0>; extern template struct Row<0, 1>; extern template struct Row<0, 2>; extern template struct Row<0, 3>;
+extern template struct Row<0, 4>; extern template struct Row<0, 5>; extern template struct Row<0, 6>; extern template struct Row<0, 7>;
+extern template struct Row<0, 8>; extern template struct Row<0, 9>; extern template struct Row<0, 10>; extern template struct Row<0, 11>;
+extern template struct Row<0, 12>; extern template struct Row<0, 13>; extern template struct Row<0, 14>; extern template struct Row<0, 15>;
+extern template struct Row<0, 16>; extern template struct Row<0, 17>; extern template struct Row<0, 18>; extern template struct Row<0, 19>;
+extern template struct Row<0, 20>; extern template struct Row<0, 21>; extern template struct Row<0, 22>; extern template struct Row<0, 23>;
+extern template struct Row<0, 24>; extern template struct Row<0, 25>; extern template struct Row<0, 26>; extern template struct Row<0, 27>;
+extern template struct Row<0, 28>;
+extern template struct Row<1, 0>; extern template struct Row<1, 1>; extern template struct Row<1, 2>; extern template struct Row<1, 3>;
+extern template struct Row<1, 4>; extern template struct Row<1, 5>; extern template struct Row<1, 6>; extern template struct Row<1, 7>;
+extern template struct Row<1, 8>; extern template struct Row<1, 9>; extern template struct Row<1, 10>; extern template struct Row<1, 11>;
+extern template struct Row<1, 12>; extern template struct Row<1, 13>; extern template struct Row<1, 14>; extern template struct Row<1, 15>;
+extern template struct Row<1, 16>; extern template struct Row<1, 17>; extern template struct Row<1, 18>; extern template struct Row<1, 19>;
+extern template struct Row<1, 20>; extern template struct Row<1, 21>; extern template struct Row<1, 22>; extern template struct Row<1, 23>;
+extern template struct Row<1, 24>; extern template struct Row<1, 25>; extern template struct Row<1, 26>; extern template struct Row<1, 27>;
+extern template struct Row<1, 28>;
+extern template struct Row<2, 0>; extern template struct Row<2, 1>; extern template struct Row<2, 2>; extern template struct Row<2, 3>;
+extern template struct Row<2, 4>; extern template struct Row<2, 5>; extern template struct Row<2, 6>; extern template struct Row<2, 7>;
+extern template struct Row<2, 8>; extern template struct Row<2, 9>; extern template struct Row<2, 10>; extern template struct Row<2, 11>;
+extern template struct Row<2, 12>; extern template struct Row<2, 13>; extern template struct Row<2, 14>; extern template struct Row<2, 15>;
+extern template struct Row<2, 16>; extern template struct Row<2, 17>; extern template struct Row<2, 18>; extern template struct Row<2, 19>;
+extern template struct Row<2, 20>; extern template struct Row<2, 21>; extern template struct Row<2, 22>; extern template struct Row<2, 23>;
+extern template struct Row<2, 24>; extern template struct Row<2, 25>; extern template struct Row<2, 26>; extern template struct Row<2, 27>;
+extern template struct Row<2, 28>;
+extern template struct Row<3, 0>; extern template struct Row<3, 1>; extern template struct Row<3, 2>; extern template struct Row<3, 3>;
+extern template struct Row<3, 4>; extern template struct Row<3, 5>; extern template struct Row<3, 6>; extern template struct Row<3, 7>;
+extern template struct Row<3, 8>; extern template struct Row<3, 9>; extern template struct Row<3, 10>; extern template struct Row<3, 11>;
+extern template struct Row<3, 12>; extern template struct Row<3, 13>; extern template struct Row<3, 14>; extern template struct Row<3, 15>;
+extern template struct Row<3, 16>; extern template struct Row<3, 17>; extern template struct Row<3, 18>; extern template struct Row<3, 19>;
+extern template struct Row<3, 20>; extern template struct Row<3, 21>; extern template struct Row<3, 22>; extern template struct Row<3, 23>;
+extern template struct Row<3, 24>; extern template struct Row<3, 25>; extern template struct Row<3, 26>; extern template struct Row<3, 27>;
+extern template struct Row<3, 28>;
+// clang-format on
+
+}  // namespace versor::ga::runtime::detail

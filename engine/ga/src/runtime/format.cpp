@@ -1,0 +1,85 @@
+// Printing run-time values as text and as JSON (see versor/ga/runtime/format.hpp).
+#include "versor/ga/runtime/format.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "versor/ga/runtime/registry.hpp"
+
+namespace versor::ga::runtime {
+
+std::string json_number(double x) {
+  if (!std::isfinite(x)) return "null";  // never produced by the evaluator; JSON has no NaN
+  if (x == 0) return "0";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string to_text(const Value& v) {
+  std::string out = set_name(v.set);
+  out += ": ";
+  bool first = true;
+  for (int k = 0; k < v.size; ++k) {
+    const double x = v.c[static_cast<std::size_t>(k)];
+    if (x == 0) continue;
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", first ? x : std::abs(x));
+    if (!first) out += x < 0 ? " - " : " + ";
+    out += buf;
+    const Mask m = v.blade_at(k);
+    if (m != 0) {
+      out += ' ';
+      out += blade_name(m);
+    }
+    first = false;
+  }
+  if (first) out += "0";
+  return out;
+}
+
+std::string to_json(const Value& v) {
+  std::string out = "{\"type\": ";
+  out += v.type >= 0 ? json_string(type_name(v.type)) : std::string("null");
+  out += ", \"grades\": [";
+  const unsigned g = grades_of(v.set);
+  bool first = true;
+  for (int k = 0; k <= 5; ++k)
+    if ((g >> k) & 1u) {
+      if (!first) out += ", ";
+      out += std::to_string(k);
+      first = false;
+    }
+  out += "], \"coefficients\": {";
+  first = true;
+  for (int k = 0; k < v.size; ++k) {
+    const double x = v.c[static_cast<std::size_t>(k)];
+    if (x == 0) continue;
+    if (!first) out += ", ";
+    out += json_string(blade_name(v.blade_at(k)));
+    out += ": ";
+    out += json_number(x);
+    first = false;
+  }
+  return out + "}}";
+}
+
+}  // namespace versor::ga::runtime

@@ -1,0 +1,87 @@
+// The function table of the expression language: collection, lookup, overload resolution, descriptions.
+#include "versor/ga/runtime/functions.hpp"
+
+#include <algorithm>
+
+#include "binding.hpp"
+#include "versor/ga/runtime/registry.hpp"
+
+namespace versor::ga::runtime {
+
+const std::vector<Function>& functions() {
+  static const std::vector<Function> table = [] {
+    std::vector<Function> t;
+    binding::add_algebra_functions(t);
+    binding::add_constructor_functions(t);
+    binding::add_garden_functions(t);
+    std::sort(t.begin(), t.end(), [](const Function& a, const Function& b) { return a.name < b.name; });
+    // Merge entries of the same name (groups may add overloads to one name).
+    std::vector<Function> merged;
+    for (auto& f : t) {
+      if (!merged.empty() && merged.back().name == f.name) {
+        merged.back().overloads.insert(merged.back().overloads.end(), f.overloads.begin(), f.overloads.end());
+        if (merged.back().summary.empty()) merged.back().summary = f.summary;
+      } else {
+        merged.push_back(std::move(f));
+      }
+    }
+    return merged;
+  }();
+  return table;
+}
+
+const Function* find_function(std::string_view name) noexcept {
+  const auto& t = functions();
+  const auto it = std::lower_bound(t.begin(), t.end(), name, [](const Function& f, std::string_view n) { return f.name < n; });
+  return (it != t.end() && it->name == name) ? &*it : nullptr;
+}
+
+namespace {
+bool accepts(std::int8_t param, const Value& v) noexcept {
+  if (param == param_any) return true;
+  if (param == param_number) return (v.set & ~BladeSet{1}) == 0;
+  return (v.set & ~type_set(param)) == 0;
+}
+}  // namespace
+
+const Overload* resolve(const Function& f, const Value* args, std::size_t count) noexcept {
+  const Overload* best = nullptr;
+  int best_exact = -1;
+  for (const Overload& o : f.overloads) {
+    if (o.count != count) continue;
+    int exact = 0;
+    bool ok = true;
+    for (std::size_t i = 0; i < count && ok; ++i) {
+      ok = accepts(o.params[i], args[i]);
+      if (o.params[i] >= 0 && args[i].type == o.params[i]) ++exact;
+      if (o.params[i] == param_number && args[i].set == 1) ++exact;
+    }
+    if (ok && exact > best_exact) {
+      best = &o;
+      best_exact = exact;
+    }
+  }
+  return best;
+}
+
+std::string describe(const Overload& o) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < o.count; ++i) {
+    if (i) s += ", ";
+    if (o.params[i] == param_number) s += "number";
+    else if (o.params[i] == param_any) s += "any";
+    else s += type_name(o.params[i]);
+  }
+  return s + ")";
+}
+
+std::string describe(const Value* args, std::size_t count) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) s += ", ";
+    s += args[i].set == 1 ? std::string("number") : set_name(args[i].set);
+  }
+  return s + ")";
+}
+
+}  // namespace versor::ga::runtime

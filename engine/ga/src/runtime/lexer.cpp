@@ -1,0 +1,170 @@
+// The lexer of the expression language (see versor/ga/runtime/lexer.hpp).
+#include "versor/ga/runtime/lexer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace versor::ga::runtime {
+
+const char* token_description(Token::Kind kind) noexcept {
+  using K = Token::Kind;
+  switch (kind) {
+    case K::end: return "end of input";
+    case K::number: return "a number";
+    case K::name: return "a name";
+    case K::star: return "'*'";
+    case K::caret: return "'^'";
+    case K::less_equal: return "'<='";
+    case K::percent: return "'%'";
+    case K::plus: return "'+'";
+    case K::minus: return "'-'";
+    case K::slash: return "'/'";
+    case K::tilde: return "'~'";
+    case K::bang: return "'!'";
+    case K::open: return "'('";
+    case K::close: return "')'";
+    case K::comma: return "','";
+    case K::assign: return "'='";
+    case K::semicolon: return "';'";
+    case K::invalid: return "an invalid token";
+  }
+  return "?";
+}
+
+namespace {
+bool is_letter(char c) noexcept { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+}  // namespace
+
+Token Lexer::next() noexcept {
+  using K = Token::Kind;
+  const std::string_view s = source_;
+  for (;;) {  // whitespace and comments
+    while (pos_ < s.size() && (s[pos_] == ' ' || s[pos_] == '\t' || s[pos_] == '\n' || s[pos_] == '\r')) ++pos_;
+    if (pos_ < s.size() && s[pos_] == '#') {
+      while (pos_ < s.size() && s[pos_] != '\n') ++pos_;
+      continue;
+    }
+    break;
+  }
+  Token t;
+  t.offset = pos_;
+  if (pos_ >= s.size()) return t;
+  const char c = s[pos_];
+  const auto single = [&](K k) {
+    t.kind = k;
+    t.text = s.substr(pos_, 1);
+    ++pos_;
+    return t;
+  };
+  if (is_digit(c) || (c == '.' && pos_ + 1 < s.size() && is_digit(s[pos_ + 1]))) {
+    std::size_t end = pos_;
+    while (end < s.size() && is_digit(s[end])) ++end;
+    if (end < s.size() && s[end] == '.') {
+      ++end;
+      while (end < s.size() && is_digit(s[end])) ++end;
+    }
+    if (end < s.size() && (s[end] == 'e' || s[end] == 'E')) {
+      std::size_t exp = end + 1;
+      if (exp < s.size() && (s[exp] == '+' || s[exp] == '-')) ++exp;
+      if (exp < s.size() && is_digit(s[exp])) {
+        while (exp < s.size() && is_digit(s[exp])) ++exp;
+        end = exp;
+      } else {
+        t.kind = K::invalid;
+        error_ = {"malformed number: the exponent needs digits (as in 1.5e-3)", pos_, exp - pos_};
+        return t;
+      }
+    }
+    if (end < s.size() && (is_letter(s[end]) || s[end] == '.')) {
+      std::size_t bad = end;
+      while (bad < s.size() && (is_letter(s[bad]) || is_digit(s[bad]) || s[bad] == '.')) ++bad;
+      t.kind = K::invalid;
+      error_ = {"malformed number '" + std::string(s.substr(pos_, bad - pos_)) + "'", pos_, bad - pos_};
+      return t;
+    }
+    t.kind = K::number;
+    t.text = s.substr(pos_, end - pos_);
+    // strtod-compatible parse without locale or allocation; from_chars does not take a leading '.'.
+    const char* first = s.data() + pos_;
+    const char* last = s.data() + end;
+    double v = 0;
+    if (*first == '.') {
+      char buf[512];
+      const std::size_t n = static_cast<std::size_t>(last - first);
+      if (n + 2 > sizeof buf) {
+        t.kind = K::invalid;
+        error_ = {"number too long", pos_, n};
+        return t;
+      }
+      buf[0] = '0';
+      for (std::size_t i = 0; i < n; ++i) buf[i + 1] = first[i];
+      const auto r = std::from_chars(buf, buf + n + 1, v);
+      if (r.ec == std::errc::result_out_of_range) v = HUGE_VAL;
+    } else {
+      const auto r = std::from_chars(first, last, v);
+      if (r.ec == std::errc::result_out_of_range) v = HUGE_VAL;
+    }
+    if (!std::isfinite(v)) {
+      // underflow to 0 is fine; overflow is not a number we can use
+      t.kind = K::invalid;
+      error_ = {"number out of range", pos_, end - pos_};
+      return t;
+    }
+    t.number = v;
+    pos_ = end;
+    return t;
+  }
+  if (is_letter(c)) {
+    std::size_t end = pos_;
+    for (;;) {
+      while (end < s.size() && (is_letter(s[end]) || is_digit(s[end]))) ++end;
+      if (end + 2 < s.size() + 0 && s[end] == ':' && s[end + 1] == ':' && is_letter(s[end + 2])) {
+        end += 2;
+        continue;
+      }
+      break;
+    }
+    t.kind = K::name;
+    t.text = s.substr(pos_, end - pos_);
+    pos_ = end;
+    return t;
+  }
+  switch (c) {
+    case '*': return single(K::star);
+    case '^': return single(K::caret);
+    case '%': return single(K::percent);
+    case '+': return single(K::plus);
+    case '-': return single(K::minus);
+    case '/': return single(K::slash);
+    case '~': return single(K::tilde);
+    case '!': return single(K::bang);
+    case '(': return single(K::open);
+    case ')': return single(K::close);
+    case ',': return single(K::comma);
+    case '=': return single(K::assign);
+    case ';': return single(K::semicolon);
+    case '<':
+      if (pos_ + 1 < s.size() && s[pos_ + 1] == '=') {
+        t.kind = K::less_equal;
+        t.text = s.substr(pos_, 2);
+        pos_ += 2;
+        return t;
+      }
+      t.kind = K::invalid;
+      error_ = {"'<' is not an operator; the left contraction is '<='", pos_, 1};
+      return t;
+    default: break;
+  }
+  t.kind = K::invalid;
+  const unsigned char u = static_cast<unsigned char>(c);
+  std::string shown = (u >= 0x20 && u < 0x7f) ? std::string("'") + c + "'" : "byte 0x" + [&] {
+    const char* hex = "0123456789abcdef";
+    return std::string{hex[u >> 4], hex[u & 15]};
+  }();
+  error_ = {"unexpected character " + shown, pos_, 1};
+  return t;
+}
+
+}  // namespace versor::ga::runtime
