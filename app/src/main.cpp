@@ -1,8 +1,9 @@
 // versor: the command-line face of the engine. Sub-commands grow with the issues (run, render, eval,
-// table, check, devices); today: tour, eval, table.
+// table, check, devices); today: tour, eval, table, devices.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "devices.hpp"
 #include "eval.hpp"
 #include "table.hpp"
 #include "tour.hpp"
@@ -25,9 +26,12 @@ int main(int argc, char** argv) {
   table->add_option("--from", table_options.from, "what one operation makes from these types, e.g. Cir,Pnt");
   table->add_option("type", table_options.type, "only this type");
 
+  auto* devices = app.add_subcommand("devices", "list the audio output devices (PortAudio: JACK, ALSA)");
+
   CLI11_PARSE(app, argc, argv);
   if (*tour) return versor::app::run_tour(std::cout) == 0 ? 0 : 1;
   if (*eval) return versor::app::run_eval(eval_options, std::cout, std::cerr);
   if (*table) return versor::app::run_table(table_options, std::cout, std::cerr);
+  if (*devices) return versor::app::run_devices(std::cout, std::cerr);
   return 0;
 }
