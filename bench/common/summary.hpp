@@ -52,14 +52,18 @@ class Medians : public benchmark::ConsoleReporter {
   }
 };
 
-// benchmark's main with the `--summary` flag (stripped before benchmark sees the arguments).
-inline int run(int argc, char** argv, void (*print_summary)(const Medians&)) {
+// benchmark's main with the `--summary` flag (stripped before benchmark sees the arguments); with it,
+// `summary_args` are added (e.g. repetitions, for benchmarks that do not set their own).
+inline int run(int argc, char** argv, void (*print_summary)(const Medians&),
+               std::vector<std::string> summary_args = {}) {
   bool summary = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--summary") == 0) summary = true;
     else args.push_back(argv[i]);
   }
+  if (summary)
+    for (auto& a : summary_args) args.push_back(a.data());
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;

@@ -15,6 +15,7 @@
 #include <vector>
 #include <versor/cga.hpp>
 
+#include "../common/summary.hpp"
 #include "versor/ga/runtime/dispatch.hpp"
 #include "versor/ga/runtime/evaluator.hpp"
 #include "versor/ga/runtime/fsm.hpp"
@@ -134,24 +135,8 @@ void BM_Eval20Tokens(benchmark::State& state) {
 }
 BENCHMARK(BM_Eval20Tokens);
 
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> median_ns;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs) {
-      if (r.aggregate_name != "median") continue;
-      const double scale = r.time_unit == benchmark::kMillisecond ? 1e6 : r.time_unit == benchmark::kMicrosecond ? 1e3 : 1.0;
-      median_ns[r.run_name.function_name] = r.GetAdjustedRealTime() * scale;
-    }
-  }
-};
-
-void print_summary(const SummaryReporter& rep) {
-  const auto get = [&](const std::string& n) {
-    const auto it = rep.median_ns.find(n);
-    return it == rep.median_ns.end() ? -1.0 : it->second;
-  };
+void print_summary(const versor::bench::Medians& rep) {
+  const auto get = [&](const std::string& n) { return rep.wall(n); };
   std::printf("\nSummary (medians of 5 repetitions, ns per operation, double)\n");
   std::printf("%-14s %10s %11s %9s %8s %7s\n", "product", "compiled", "dispatched", "generic", "ratio", "<= 3x");
   for (const char* p : {"PntWedgePnt", "MotMulMot", "ParMulPar", "InfLcCir", "MotMulPnt"}) {
@@ -169,24 +154,6 @@ void print_summary(const SummaryReporter& rep) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool summary = false;
-  std::vector<char*> args;
-  static char repetitions[] = "--benchmark_repetitions=5";
-  static char aggregates[] = "--benchmark_report_aggregates_only=true";
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--summary") == 0) summary = true;
-    else args.push_back(argv[i]);
-  }
-  if (summary) {
-    args.push_back(repetitions);
-    args.push_back(aggregates);
-  }
-  int n = static_cast<int>(args.size());
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-  SummaryReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  if (summary) print_summary(reporter);
-  benchmark::Shutdown();
-  return 0;
+  return versor::bench::run(argc, argv, print_summary,
+                            {"--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"});
 }
