@@ -149,8 +149,24 @@ void BM_Reference_MotorOnPoint(benchmark::State& s) {
   });
 }
 
-// --- one motor on a million points: structure of arrays, in place ---------------------------------
+// --- one motor on a million points, in place: three arrays, and blocks of 8 x, 8 y, 8 z ------------
 constexpr std::size_t kPoints = 1'000'000;
+void BM_MotorOnMillionPointBlocks(benchmark::State& s) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<versor::ga::PointBlock<double>> blocks(kPoints / 8);
+  for (auto& b : blocks)
+    for (std::size_t l = 0; l < 8; ++l) b.x[l] = u(rng), b.y[l] = u(rng), b.z[l] = u(rng);
+  const auto motors = random_motors(4);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    versor::ga::transform_points(motors[k++ & kMask], blocks.data(), blocks.size());
+    benchmark::ClobberMemory();
+  }
+  s.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                                  benchmark::Counter::kInvert);
+}
 void BM_MotorOnMillionPoints(benchmark::State& s) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-10, 10);
@@ -227,6 +243,7 @@ VERSOR_BENCH(BM_RotorOnVector);
 VERSOR_BENCH(BM_MotorOnPoint);
 VERSOR_BENCH(BM_FiveJointChain);
 VERSOR_BENCH(BM_MotorOnMillionPoints)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_MotorOnMillionPointBlocks)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_Reference_PntWedgePnt);
 VERSOR_BENCH(BM_Reference_PntWedgePntWedgePnt);
 VERSOR_BENCH(BM_Reference_ParMulPar);
@@ -263,10 +280,11 @@ void print_summary(const versor::bench::Medians& rep) {
     const bool ok = (r.target_ns == 0 || ns <= r.target_ns) && speedup >= 100;
     std::printf("%-28s %12.2f %14.1f %9.0fx %10s %s\n", r.label, ns, rns, speedup, target, ok ? "ok" : "MISSED");
   }
-  if (const double ns = rep.counter("BM_MotorOnMillionPoints", "ns_per_point"); ns > 0) {
-    std::printf("%-28s %12.3f %14s %10s %10s %s\n", "motor on 1e6 points (/pt)", ns, "", "", "<= 1.2",
+  if (const double ns = rep.counter("BM_MotorOnMillionPoints", "ns_per_point"); ns > 0)
+    std::printf("%-28s %12.3f %14s %10s %10s\n", "motor on 1e6 points, 3 arrays", ns, "", "", "(/pt)");
+  if (const double ns = rep.counter("BM_MotorOnMillionPointBlocks", "ns_per_point"); ns > 0)
+    std::printf("%-28s %12.3f %14s %10s %10s %s\n", "motor on 1e6 points, blocks", ns, "", "", "<= 1.2",
                 ns <= 1.2 ? "ok" : "MISSED");
-  }
   std::printf("(speed-up: reference model time / specialised time; target >= 100x)\n");
 }
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 #include <versor/cga.hpp>
 
 #include "support.hpp"
@@ -134,5 +135,40 @@ TEST(Sandwich, TransversorBendsSpace) {
   const Pnt want = point((1 + 0 * den) * (x[0] + xx * t[0]) / den, (x[1] + xx * t[1]) / den, (x[2] + xx * t[2]) / den);
   const double w = q[3];  // weight (no coefficient)
   EXPECT_TRUE(near((1.0 / w) * q, want, 1e-12));
+}
+}  // namespace
+
+namespace {
+// The batch forms (three arrays, blocks of eight) agree with spin, point by point; a boost (whose
+// weight depends on the point) agrees with the sandwich divided by its weight.
+TEST(Sandwich, BatchTransformsAgreeWithSpin) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-5, 5);
+  const Mot m = random_unit_motor<Mot>(rng);
+  const Trv k = 1.0 + (no ^ Vec(0.05, -0.02, 0.03));
+  constexpr std::size_t n = 40;
+  std::vector<double> x(n), y(n), z(n), bx(n), by(n), bz(n);
+  std::vector<versor::ga::PointBlock<double>> blocks(n / 8);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = bx[i] = blocks[i / 8].x[i % 8] = u(rng);
+    y[i] = by[i] = blocks[i / 8].y[i % 8] = u(rng);
+    z[i] = bz[i] = blocks[i / 8].z[i % 8] = u(rng);
+  }
+  std::vector<Pnt> original(n);
+  for (std::size_t i = 0; i < n; ++i) original[i] = point(x[i], y[i], z[i]);
+  versor::ga::transform_points(m, x.data(), y.data(), z.data(), n);
+  versor::ga::transform_points(m, blocks.data(), blocks.size());
+  versor::ga::transform_points(k, bx.data(), by.data(), bz.data(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pnt want = original[i].spin(m);
+    EXPECT_NEAR(x[i], want[0], 1e-12);
+    EXPECT_NEAR(y[i], want[1], 1e-12);
+    EXPECT_NEAR(z[i], want[2], 1e-12);
+    EXPECT_NEAR(blocks[i / 8].x[i % 8], want[0], 1e-12);
+    EXPECT_NEAR(blocks[i / 8].z[i % 8], want[2], 1e-12);
+    const Pnt boosted = Pnt(sandwich(k, original[i]));
+    EXPECT_NEAR(bx[i], boosted[0] / boosted[3], 1e-12);
+    EXPECT_NEAR(by[i], boosted[1] / boosted[3], 1e-12);
+  }
 }
 }  // namespace
