@@ -15,6 +15,7 @@
 #include <vector>
 #include <versor/cga.hpp>
 
+#include "../common/inputs.hpp"
 #include "../common/summary.hpp"
 #include "versor/ga/runtime/dispatch.hpp"
 #include "versor/ga/runtime/evaluator.hpp"
@@ -30,12 +31,7 @@ constexpr std::size_t kMask = kInputs - 1;
 
 template <class X>
 std::vector<X> random_values(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<X> v(kInputs);
-  for (auto& x : v)
-    for (auto& c : x.c) c = u(rng);
-  return v;
+  return versor::bench::random_values<X>(seed, kInputs);
 }
 template <class X>
 std::vector<rt::Value> erased(const std::vector<X>& xs) {
