@@ -6,16 +6,17 @@
 #include <random>
 #include <versor/cga.hpp>
 
-#include "euclid.hpp"
+#include "conversions.hpp"
 #include "support.hpp"
 
 namespace {
 using namespace versor::cga;
 namespace eu = versor::test::euclid;
 using eu::V3;
+using eu::loc;
+using eu::up;
+using eu::vec;
 
-Pnt up(V3 x) { return point(x[0], x[1], x[2]); }
-V3 loc(const Pnt& p) { return {p[0] / p[3], p[1] / p[3], p[2] / p[3]}; }
 
 TEST(Tangent, OfACircleAtAPointOnIt) {
   std::mt19937 rng(31);
