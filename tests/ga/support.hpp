@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -73,5 +74,12 @@ template <ga::Multivector X>
 
 template <class... Ts>
 struct TypeList {};
+
+// A direction uniform on the sphere (normalised Gaussian), as a conformal-model vector.
+inline ga::cga_t::Vec<double> random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  const ga::cga_t::Vec<double> v(g(rng), g(rng), g(rng));
+  return (1.0 / std::sqrt((v <= v)[0])) * v;
+}
 
 }  // namespace versor::test

@@ -14,12 +14,8 @@ using namespace versor::cga;
 namespace Gen = versor::geo::Gen;
 using versor::sim::Chain;
 using versor::test::near;
+using versor::test::random_unit;
 
-Vec random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  const Vec v(g(rng), g(rng), g(rng));
-  return (1.0 / std::sqrt((v <= v)[0])) * v;
-}
 double length(const Vec& v) { return std::sqrt((v <= v)[0]); }
 
 // A chain of n joints with random link offsets (lengths 0.5–1.5) and random fixed link rotations.

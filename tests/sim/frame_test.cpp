@@ -15,12 +15,8 @@ using namespace versor::cga;
 namespace Gen = versor::geo::Gen;
 using versor::sim::Frame;
 using versor::test::near;
+using versor::test::random_unit;
 
-Vec random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  const Vec v(g(rng), g(rng), g(rng));
-  return (1.0 / std::sqrt((v <= v)[0])) * v;
-}
 Frame<> random_frame(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-2, 2);
   return Frame<>(Vec(u(rng), u(rng), u(rng)), Gen::rot(random_unit(rng), 1.5 * u(rng)));
