@@ -10,7 +10,7 @@ PACKAGES := g++ cmake ninja-build pkg-config \
   portaudio19-dev liblo-dev liblo-tools librtmidi-dev libglfw3-dev libegl-dev libepoxy-dev libglm-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libsndfile1-dev libmysofa-dev libfftw3-dev \
   libreaderwriterqueue-dev libtomlplusplus-dev libcli11-dev libpng-dev \
-  jackd2 xvfb ffmpeg sox python3-liblo clang-14
+  jackd2 xvfb ffmpeg sox python3-liblo clang-14 supercollider-server
 
 .PHONY: all deps configure build test bench demo tour clean
 
@@ -38,12 +38,14 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# Every benchmark program, each printing its summary table.
+# Every benchmark program, each printing its summary table; the scsynth comparison where scsynth is installed.
 bench: build
 	$(BUILD)/bench/ga_bench --summary
 	$(BUILD)/bench/geo_bench
 	@for b in sim_bench runtime_bench audio_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
 	  if [ -n "$$p" ]; then echo "== $$b"; $$p --summary || exit 1; fi; done
+	@p=$$(find $(BUILD)/bench -name scsynth_compare -type f -perm -u+x | head -1); \
+	  if [ -n "$$p" ] && command -v scsynth >/dev/null 2>&1; then echo "== scsynth_compare (SuperCollider's scsynth, NRT)"; $$p || exit 1; fi
 
 demo: build
 	$(BUILD)/app/versor tour

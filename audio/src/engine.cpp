@@ -30,6 +30,26 @@ Vec3 Engine::Track::at(std::int64_t t) const noexcept {
   return from + a * (to - from);
 }
 
+float Engine::Track::fraction(std::int64_t t) const noexcept {
+  if (t >= t_to || t_to <= t_from) return 1.0f;
+  if (t <= t_from) return 0.0f;
+  return static_cast<float>(static_cast<double>(t - t_from) / static_cast<double>(t_to - t_from));
+}
+
+namespace {
+// The rotor of a Turn at fraction a of its way, scaled to unit length.
+void turn_at(const float from[4], const float to[4], float a, float out[4]) noexcept {
+  rotor_lerp(from, to, a, out);
+  const float n = out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3];
+  if (n > 1e-20f && std::isfinite(n)) {
+    const float k = 1.0f / std::sqrt(n);
+    for (int i = 0; i < 4; ++i) out[i] *= k;
+  } else {
+    out[0] = 1, out[1] = out[2] = out[3] = 0;
+  }
+}
+}  // namespace
+
 Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatialiser)
     : config_(config), spatialiser_(std::move(spatialiser)), snapshots_(config.max_sources) {
   validate(config_);
@@ -44,6 +64,7 @@ Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatiali
     s.emitted.Init(static_cast<int>(std::ceil(max_delay_samples_)) + 2, b);
   }
   tracks_.resize(static_cast<std::size_t>(config_.max_sources));
+  turns_.resize(static_cast<std::size_t>(config_.max_sources));
   active_.assign(static_cast<std::size_t>(config_.max_voices), 0);
   gains_prev_.assign(static_cast<std::size_t>(config_.max_voices * nb), 0.0f);
   gains_next_.assign(static_cast<std::size_t>(nb), 0.0f);
@@ -68,12 +89,17 @@ void Engine::take_snapshot() noexcept {
     const SourceState& s = f.sources[static_cast<std::size_t>(i)];
     if (s.id >= tracks_.size()) continue;
     Track& t = tracks_[s.id];
+    Turn& r = turns_[s.id];
     const Vec3 p = engine_to_adm(s.position);
     if (!t.known || f.time <= now_) {
       t.from = t.to = p;
       t.t_from = t.t_to = now_;
       t.known = true;
+      turn_at(s.orientation, s.orientation, 0.0f, r.to);
+      for (int j = 0; j < 4; ++j) r.from[j] = r.to[j];
     } else {
+      turn_at(r.from, r.to, t.fraction(now_), r.from);  // where it is turned now (before t changes)
+      turn_at(s.orientation, s.orientation, 0.0f, r.to);
       t.from = t.at(now_);
       t.t_from = now_;
       t.to = p;
@@ -114,6 +140,7 @@ void Engine::apply(const Command& c) noexcept {
       Slot& s = slots_[static_cast<std::size_t>(v)];
       s.id = c.id;
       s.spread = c.source.spread;
+      s.directivity = std::clamp(c.source.directivity, 0.0f, 1.0f);
       s.air = c.source.air_absorption;
       s.releasing = false;
       s.tail = tail_samples_;
@@ -136,6 +163,8 @@ void Engine::apply(const Command& c) noexcept {
       if (t.voice < 0) break;
       if (c.param == static_cast<std::uint8_t>(SourceParam::spread))
         slots_[static_cast<std::size_t>(t.voice)].spread = c.value;
+      else if (c.param == static_cast<std::uint8_t>(SourceParam::directivity))
+        slots_[static_cast<std::size_t>(t.voice)].directivity = std::isnan(c.value) ? 0.0f : std::clamp(c.value, 0.0f, 1.0f);
       else
         pool_[t.voice].Set(static_cast<VoiceParam>(c.param), c.value);
       break;
@@ -171,7 +200,13 @@ void Engine::render(int offset, int n) noexcept {
     const float d = norm(p);
     const Vec3 u = d > 1e-6f ? (1.0f / d) * p : Vec3{1, 0, 0};
     spatialiser_->gains(u, s.spread, gn, s.hint);
-    const float att = config_.distance.gain(d);
+    float att = config_.distance.gain(d);
+    if (s.directivity != 0.0f) {  // cos θ between the forward axis and the way to the listener (−u)
+      const Turn& turn = turns_[s.id];
+      float r[4];
+      rotor_lerp(turn.from, turn.to, tr.fraction(t_end), r);  // forward_axis divides by |R|²
+      att *= directivity_gain(s.directivity, -dot(engine_to_adm(forward_axis(r)), u));
+    }
     for (int c = 0; c < nb; ++c) gn[c] *= att;
     float tau = 0;
     if (config_.propagation_delay) {

@@ -7,7 +7,8 @@
 // No flag: the Google Benchmark listing and a summary table against the targets of issue 5;
 // --summary: the table alone (what `make bench` shows); --json: exactly one JSON object
 // {"voices": 1024, "seconds": 10, "stereo_wall_s": …, "vbap8_wall_s": …, "hoa3_wall_s": …, "binaural_extra_s": …}.
-// Diagnostic environment knobs: NODELAY=1 (no propagation delay), MAXDELAY=s (delay-line length).
+// Diagnostic environment knobs: NODELAY=1 (no propagation delay), MAXDELAY=s (delay-line length),
+// DIRECTIVITY=a (every source directive, a = 0.5 cardioid, and spinning).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -27,6 +28,8 @@
 #include <versor/audio/offline.hpp>
 #include <versor/audio/stereo.hpp>
 #include <versor/audio/vbap.hpp>
+
+#include "orbit_workload.hpp"
 
 namespace va = versor::audio;
 
@@ -53,37 +56,20 @@ std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
   return std::make_unique<va::BinauralRenderer>(3, va::BinauralRenderer::default_sofa_path(), kFs, 128);
 }
 
-// Renders kSeconds of kVoices orbiting sine voices; the set-up (allocation, SOFA loading, FFT
-// planning) is outside the timed part.
+// Renders kSeconds of kVoices orbiting sine voices (orbit_workload.hpp); the set-up (allocation,
+// SOFA loading, FFT planning) is outside the timed part.
 void render(benchmark::State& state, const std::string& kind, int voices) {
   state.PauseTiming();
   va::Engine e({.sample_rate = kFs, .block_size = 128, .max_voices = voices, .max_sources = voices,
                 .max_delay_s = std::getenv("MAXDELAY") ? std::stof(std::getenv("MAXDELAY")) : 0.07f,  // sources ≤ 20 m
                 .propagation_delay = std::getenv("NODELAY") == nullptr, .command_queue_capacity = voices + 16},
                make(kind));
-  for (int v = 0; v < voices; ++v) {
-    va::VoiceParams p{.waveform = va::Waveform::sine, .frequency = 100.0f + 3.7f * static_cast<float>(v), .gain_db = -40.0f};
-    (void)e.command_queue(0).try_enqueue(va::Command::voice_on(static_cast<std::uint32_t>(v), 0, p));
-  }
+  const float directivity = std::getenv("DIRECTIVITY") ? std::stof(std::getenv("DIRECTIVITY")) : 0.0f;
+  versor::bench::start_orbits(e, voices, directivity);
   va::OfflineRenderer r(e, 60.0);
   state.ResumeTiming();
   r.render(static_cast<std::int64_t>(kSeconds * kFs),
-           [&](std::int64_t, std::int64_t t_end) {
-             auto& f = e.snapshots().writer();
-             const float t = static_cast<float>(t_end) / kFs;
-             f.time = t_end;
-             f.count = voices;
-             for (int v = 0; v < voices; ++v) {
-               const float radius = 2.0f + 18.0f * static_cast<float>(v % 97) / 96.0f;
-               const float w = 0.2f + 0.01f * static_cast<float>(v % 31), ph = 0.37f * static_cast<float>(v);
-               const float c = std::cos(w * t + ph), s = std::sin(w * t + ph);
-               f.sources[static_cast<std::size_t>(v)] = {
-                   .id = static_cast<std::uint32_t>(v),
-                   .position = {radius * c, 0.5f * s, radius * s},
-                   .velocity = {-radius * w * s, 0.5f * w * c, radius * w * c}};
-             }
-             e.snapshots().publish();
-           },
+           [&](std::int64_t, std::int64_t t_end) { versor::bench::publish_orbits(e, voices, t_end, directivity != 0.0f); },
            nullptr);
   benchmark::DoNotOptimize(e.meters().read().channel_peak);
 }

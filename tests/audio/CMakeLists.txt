@@ -2,7 +2,11 @@
 # inside an audio callback aborts, so every test here also checks the real-time rule.
 add_executable(audio_tests
   alloc_hook.cpp
-  dsp_test.cpp spatial_test.cpp engine_test.cpp layout_test.cpp binaural_test.cpp recorder_test.cpp)
+  dsp_test.cpp spatial_test.cpp engine_test.cpp layout_test.cpp binaural_test.cpp recorder_test.cpp
+  directivity_test.cpp scsynth_test.cpp
+  # the scsynth comparison's SynthDef/score writer (bench/audio), tested here against scsynth itself
+  ${PROJECT_SOURCE_DIR}/bench/audio/scsynth_nrt.cpp ${PROJECT_SOURCE_DIR}/bench/audio/scsynth_workload.cpp)
+target_include_directories(audio_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench/audio)
 # FFTW in double precision is the tests' own spectrum analyser (spectrum.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VERSOR_TEST_FFTW REQUIRED IMPORTED_TARGET fftw3)

@@ -314,7 +314,8 @@ TEST(AllocationHook, AllocatingInsideTheAudioCallbackAborts) {
   EXPECT_FALSE(va::rt::in_audio_callback());
 }
 
-// Everything the engine can do, many blocks, under the hook: any allocation would abort the test.
+// Everything the engine can do (directive, turning sources included), many blocks, under the hook:
+// any allocation would abort the test.
 TEST(AllocationHook, TheWholeEngineRunsWithoutAllocating) {
   for (int kind = 0; kind < 2; ++kind) {
     std::unique_ptr<va::Spatialiser> s;
@@ -326,8 +327,9 @@ TEST(AllocationHook, TheWholeEngineRunsWithoutAllocating) {
     for (std::uint32_t id = 0; id < 80; ++id) {
       va::VoiceParams p = tone(100.0f + 10 * id, waves[id % 7]);
       p.fm_index = 2, p.fm_ratio = 1.5f, p.release = 0.01f, p.glide = 0.05f;
-      (void)e.command_queue(0).try_enqueue(va::Command::voice_on(id, 64 * id, p, {0, 0, -1}, {.spread = 0.1f, .air_absorption = id % 2 == 0}));
+      (void)e.command_queue(0).try_enqueue(va::Command::voice_on(id, 64 * id, p, {0, 0, -1}, {.spread = 0.1f, .air_absorption = id % 2 == 0, .directivity = 0.25f * static_cast<float>(id % 5)}));
       (void)e.command_queue(1).try_enqueue(va::Command::set(id, 64 * id + 500, va::VoiceParam::frequency, 300.0f + id));
+      (void)e.command_queue(1).try_enqueue(va::Command::set_directivity(id, 64 * id + 900, 0.5f));
     }
     for (std::uint32_t id = 0; id < 80; id += 3) (void)e.command_queue(0).try_enqueue(va::Command::voice_off(id, 8000 + 10 * id));
     va::OfflineRenderer r(e, 60.0);
@@ -335,7 +337,8 @@ TEST(AllocationHook, TheWholeEngineRunsWithoutAllocating) {
       auto& f = e.snapshots().writer();
       f.time = t_end, f.count = 80;
       for (std::uint32_t id = 0; id < 80; ++id)
-        f.sources[id] = {.id = id, .position = {3 * std::sin(0.05f * k + id), 1, 3 * std::cos(0.05f * k + id)}, .velocity = {1, 0, 1}, .frequency = 200.0f + k};
+        f.sources[id] = {.id = id, .position = {3 * std::sin(0.05f * k + id), 1, 3 * std::cos(0.05f * k + id)}, .velocity = {1, 0, 1},
+                         .orientation = {std::cos(0.03f * k), 0.1f, std::sin(0.03f * k), 0}, .frequency = 200.0f + k};
       e.snapshots().publish();
     }, nullptr);
     const auto m = e.meters().read();

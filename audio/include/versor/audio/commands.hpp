@@ -17,9 +17,10 @@ namespace versor::audio {
 struct SourceParams {
   float spread = 0.0f;          // 0 point source … 1 everywhere
   bool air_absorption = false;
+  float directivity = 0.0f;     // a of (1 − a) + a cos θ (directivity.hpp): 0 omni, 0.5 cardioid, 1 figure-8
 };
 
-enum class SourceParam : std::uint8_t { spread = 200 };  // beyond VoiceParam's values
+enum class SourceParam : std::uint8_t { spread = 200, directivity = 201 };  // beyond VoiceParam's values
 
 struct Command {
   enum class Kind : std::uint8_t { voice_on, voice_off, set };
@@ -51,6 +52,12 @@ struct Command {
   [[nodiscard]] static Command set_spread(std::uint32_t id, std::int64_t t, float v) noexcept {
     Command c;
     c.kind = Kind::set, c.id = id, c.time = t, c.param = static_cast<std::uint8_t>(SourceParam::spread), c.value = v;
+    return c;
+  }
+  // a ∈ [0, 1] (clamped), see directivity.hpp; the source's orientation comes with the snapshots.
+  [[nodiscard]] static Command set_directivity(std::uint32_t id, std::int64_t t, float a) noexcept {
+    Command c;
+    c.kind = Kind::set, c.id = id, c.time = t, c.param = static_cast<std::uint8_t>(SourceParam::directivity), c.value = a;
     return c;
   }
 };

@@ -1,12 +1,15 @@
-// The audio graph: voices from a pool → per-source distance gain, propagation delay (Doppler) and
-// optional air low-pass → spatialiser gains ramped per sample → bus → spatialiser finish → output.
+// The audio graph: voices from a pool → per-source distance gain and directivity, propagation delay
+// (Doppler) and optional air low-pass → spatialiser gains ramped per sample → bus → spatialiser
+// finish → output.
 // One process() call is one audio callback (live) or one block of the offline loop; it never
 // allocates, locks, logs or calls the system (AudioCallbackScope marks it for the test hook).
 //
 // Positions come from the newest VoiceFrame snapshot and are interpolated over time: on a new
 // snapshot a source's path becomes the segment from where it is now to the snapshot's position at
 // the snapshot's time, so gains and delays glide. Per block end:
-//   d = |p|,  u = p/d,  g_c = spatialiser(u)_c · law(d),  τ = d / (c + v·u) · fs
+//   d = |p|,  u = p/d,  g_c = spatialiser(u)_c · law(d) · D(θ),  τ = d / (c + v·u) · fs
+// (D(θ) = (1 − a) + a cos θ, cos θ = −f·u with f the source's forward axis: directivity.hpp; a = 0,
+// omni, by default)
 // (τ = d/(c + ḋ) is the retarded-time delay of a source receding at ḋ, so the heard frequency is
 // f / (1 + ḋ/c), the moving-source Doppler formula). Commands are applied at their exact sample:
 // the block is split at each command's time.
@@ -24,6 +27,7 @@
 
 #include <versor/audio/commands.hpp>
 #include <versor/audio/delay_line.hpp>
+#include <versor/audio/directivity.hpp>
 #include <versor/audio/distance.hpp>
 #include <versor/audio/emission.hpp>
 #include <versor/audio/meters.hpp>
@@ -76,12 +80,16 @@ class Engine {
     int voice = -1;
     bool known = false;
     [[nodiscard]] Vec3 at(std::int64_t t) const noexcept;
+    [[nodiscard]] float fraction(std::int64_t t) const noexcept;  // of the way from `from` to `to` at t
+  };
+  struct Turn {              // per source id: the orientation's path, over the Track's times
+    float from[4] = {1, 0, 0, 0}, to[4] = {1, 0, 0, 0};
   };
   struct Slot {              // per pool voice
     std::uint32_t id = 0;
     DelayLine delay;          // the general path
     EmissionHistory emitted;  // sine voices: evaluated at retarded time instead (emission.hpp)
-    float tau = 0, air_state = 0, spread = 0;
+    float tau = 0, air_state = 0, spread = 0, directivity = 0;
     int hint = 0, tail = 0;
     bool fresh = true, air = false, releasing = false, retarded = false;
   };
@@ -96,6 +104,7 @@ class Engine {
   VoicePool pool_;
   std::vector<Slot> slots_;
   std::vector<Track> tracks_;
+  std::vector<Turn> turns_;  // apart from tracks_: read only for directive sources
   std::vector<int> active_;
   int active_count_ = 0;
   std::vector<float> gains_prev_, gains_next_;  // voices × bus, bus
