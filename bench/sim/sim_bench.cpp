@@ -1,7 +1,8 @@
 // Benchmarks of the simulation classes: one stable-fluid step of a 64³ Drv field (diffuse + advect +
 // project, 20 Gauss–Seidel sweeps each) through Field against the same step written directly on plain
-// float[3] arrays; a 32³ hyper-fluid step plus warping 100,000 mesh points; and the small ones (a Frame
-// step, FABRIK on a 5-joint chain, the closed-form 3-link arm).
+// float[3] arrays; a 32³ hyper-fluid step plus warping 100,000 mesh points; a 32³ twist-field step; and
+// the small ones (a Frame step, FABRIK on a 5-joint chain, the limited solver on a 6-joint chain, the
+// closed-form 3-link arm).
 //
 // `--summary` prints the medians (of 5 repetitions) against the targets: the Field step at most
 // 1.2× the plain one, and at least 60 hyper-fluid steps (with the warp) per second on one core.
@@ -245,6 +246,17 @@ void BM_HyperFluidStep32(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
 }
+// The twist field's step on the same grid: diffuse, advect, and the projection of its induced flow.
+void BM_TwistFieldStep32(benchmark::State& state) {
+  versor::sim::TwistField<float> tf(32, 32, 32, 2.0f / 31, cgaf::Vec(-1, -1, -1));
+  tf.viscosity = 1e-3f;
+  tf.sweeps = kSweeps;
+  tf.twists().fill_with([](const cgaf::Vec& p) { return cgaf::Dll(0.2f * p[2], -0.1f * p[0], 0.3f, 0.1f * p[1] * p[2], -0.2f * p[0], 0.05f); });
+  for (auto _ : state) {
+    tf.step(kDt);
+    benchmark::ClobberMemory();
+  }
+}
 void BM_BoostWarp100k(benchmark::State& state) {
   constexpr std::size_t points = 100000;
   Field<cgaf::Tnv> field(32, 32, 32, 2.0f / 31, cgaf::Vec(-1, -1, -1));
@@ -289,6 +301,55 @@ void BM_FabrikFiveJoints(benchmark::State& state) {
   }
 }
 
+// A 6-joint chain (random link offsets 0.5–1.5 and link rotations up to 0.5 rad, as in the tests) with
+// cone limits 0.4–1.2 rad; targets made by 256 random poses inside the limits (reachable), each solved
+// from the rest pose to the default tolerance (1e-11). BeyondReach: targets 12 from the base, beyond the
+// total length (at most 9).
+versor::sim::Chain<> limited_chain(std::mt19937& rng) {
+  namespace Gen = versor::geo::Gen;
+  std::uniform_real_distribution<double> len(0.5, 1.5), rot(-0.5, 0.5), lim(0.4, 1.2);
+  std::normal_distribution<double> g;
+  auto unit = [&]() {
+    const versor::cga::Vec v(g(rng), g(rng), g(rng));
+    return (1.0 / std::sqrt((v <= v)[0])) * v;
+  };
+  versor::sim::Chain<> c(6);
+  for (std::size_t i = 0; i < 6; ++i) {
+    c.link(i).pos(len(rng) * unit());
+    c.link(i).rot(Gen::rot(unit(), rot(rng)));
+    c.limit(i) = lim(rng);
+  }
+  return c;
+}
+void limited_chain_bench(benchmark::State& state, bool reachable) {
+  namespace Gen = versor::geo::Gen;
+  std::mt19937 rng(5);
+  versor::sim::Chain<> c = limited_chain(rng);
+  std::vector<versor::cga::Vec> targets(256);
+  std::normal_distribution<double> g;
+  for (auto& t : targets) {
+    for (std::size_t j = 0; j < 6; ++j) {
+      std::uniform_real_distribution<double> a(-c.limit(j), c.limit(j));
+      const versor::cga::Vec v(g(rng), g(rng), g(rng));
+      c.joint(j).rot(Gen::rot((1.0 / std::sqrt((v <= v)[0])) * v, a(rng)));
+    }
+    c.fk();
+    const versor::cga::Vec v(g(rng), g(rng), g(rng));
+    t = reachable ? c.end() : versor::cga::Vec(c.position(0) + (12.0 / std::sqrt((v <= v)[0])) * v);
+  }
+  std::size_t i = 0;
+  int missed = 0;
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < 6; ++j) c.joint(j).rot(versor::cga::Rot(1, 0, 0, 0));
+    auto r = c.solve(targets[i++ & 255]);
+    missed += reachable && !r.reached;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["missed"] = missed;
+}
+void BM_LimitedChainSixJoints(benchmark::State& state) { limited_chain_bench(state, true); }
+void BM_LimitedChainBeyondReach(benchmark::State& state) { limited_chain_bench(state, false); }
+
 void BM_Arm3ClosedForm(benchmark::State& state) {
   versor::sim::Arm3<> arm({.height = 1, .l1 = 2, .l2 = 1.5, .l3 = 0.5});
   std::mt19937 rng(4);
@@ -307,9 +368,12 @@ VERSOR_BENCH(BM_FieldFluidStep64)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 VERSOR_BENCH(BM_PlainFluidStep64)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 VERSOR_BENCH(BM_HyperFluidStepAndWarp)->Unit(benchmark::kMillisecond)->MinTime(0.5);
 VERSOR_BENCH(BM_HyperFluidStep32)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+VERSOR_BENCH(BM_TwistFieldStep32)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 VERSOR_BENCH(BM_BoostWarp100k)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 VERSOR_BENCH(BM_FrameStep)->MinTime(0.1);
 VERSOR_BENCH(BM_FabrikFiveJoints)->Unit(benchmark::kMicrosecond)->MinTime(0.1);
+VERSOR_BENCH(BM_LimitedChainSixJoints)->Unit(benchmark::kMicrosecond)->MinTime(0.2);
+VERSOR_BENCH(BM_LimitedChainBeyondReach)->Unit(benchmark::kMicrosecond)->MinTime(0.2);
 VERSOR_BENCH(BM_Arm3ClosedForm)->MinTime(0.1);
 
 void print_summary(const versor::bench::Medians& rep) {
@@ -334,8 +398,12 @@ void print_summary(const versor::bench::Medians& rep) {
   std::printf("%-44s %10.0f %10.0f    target >= 60   %s\n", "  steps per second", wall_sps, sps, sps >= 60 ? "ok" : "MISSED");
   row("  of which the 32^3 step", "BM_HyperFluidStep32", 1, "ms");
   row("  of which the warp of 1e5 points", "BM_BoostWarp100k", 1, "ms");
+  row("twist field 32^3 step (with its projection)", "BM_TwistFieldStep32", 1, "ms");
   row("Frame step (all five rates)", "BM_FrameStep", 1e6, "ns");
-  row("FABRIK, 5 joints, to 1e-9", "BM_FabrikFiveJoints", 1e3, "us");
+  row("5 free joints (FABRIK, then LM), to 1e-9", "BM_FabrikFiveJoints", 1e3, "us");
+  row("6-joint limited chain, reachable, to 1e-11", "BM_LimitedChainSixJoints", 1e3, "us");
+  std::printf("%-44s %10.0f\n", "  targets missed (of the median run)", rep.counter("BM_LimitedChainSixJoints", "missed"));
+  row("6-joint limited chain, beyond reach", "BM_LimitedChainBeyondReach", 1e3, "us");
   row("3-link arm, closed form", "BM_Arm3ClosedForm", 1e6, "ns");
 }
 }  // namespace

@@ -7,13 +7,53 @@
 // with the products in the order that makes every joint and link local to its parent (the thesis
 // writes J_i L_{i−1} F_{i−1}, which expresses them in world axes instead).
 //
-// Inverse kinematics for any chain: FABRIK (Aristidou & Lasenby 2011), Jacobian-free. Joint positions
-// p_0…p_n are moved tip-to-base onto the target (each p_i put on the line to p_{i+1} at its link's length:
-// the meet of that line with the sphere about p_{i+1}), then base-to-tip back onto the fixed base; in
-// the second pass each joint's rotor is updated by the smallest rotation, Gen::ratio(current, wanted),
-// and the wanted link direction is first clamped into the joint's limit cone (at most `limit` radians from
-// its rest direction in the parent frame). So every pose it returns respects the limits and has
-// exactly the links' lengths. A target beyond reach gives the straightened chain pointing at it.
+// Joint limits: joint i's link direction d_i = R_i l_i R̃_i (l_i the unit link vector of the unrotated
+// joint, its "rest", in the joint's own axes) stays within a cone, angle(d_i, l_i) ≤ limit(i); the twist
+// about the link is free; limit ≥ π is a free joint.
+//
+// Inverse kinematics, solve(target), in two stages, keeping the best pose seen:
+//
+// 1. FABRIK (Aristidou & Lasenby 2011), Jacobian-free, at most 20 sweeps. Joint positions p_0…p_n are
+//    moved tip-to-base onto the target (each p_i put on the line to p_{i+1} at its link's length: the
+//    meet of that line with the sphere about p_{i+1}), then base-to-tip back onto the fixed base; in the
+//    second pass each joint's rotor is updated by the smallest rotation, Gen::ratio(current, wanted), the
+//    wanted link direction first clamped into the cone. A target beyond the total length gets the chain
+//    straightened towards it (the nearest pose, for free joints).
+//
+// 2. If that is short of the tolerance, a local descent on the distance in parameters that map R³
+//    smoothly onto each joint's allowed rotors, so that every step stays inside the cones. A limited
+//    joint has x_i = (s, φ), s ∈ R² in a basis (u₁, u₂) of the plane ⊥ l (u₁ × u₂ = l):
+//
+//        c = L sin|s| s/|s|   (L = limit; |c| = L|sin|s|| ≤ L: onto the closed disk of radius L)
+//        v = c₁ u₂ − c₂ u₁    (the swing's rotation vector, ⊥ l: it turns l towards c₁u₁ + c₂u₂ by |c|)
+//        R_i(x_i) = exp(−½ v I₃) exp(−½ φ l I₃)        the swing after the free twist φ about l
+//
+//    A free joint takes a rotation increment δ ∈ R³ in world axes: R_i ← w̃_i exp(−½ δ I₃) w_i R_i, w_i
+//    the world rotation of the joint's unrotated frame. The Jacobian of the end e is analytic: a world
+//    angular velocity ω at joint i moves the end by ω × (e − p_i), and with the left Jacobian of SO(3)
+//
+//        ω(∂s_k) = J_l(v) ∂v/∂s_k,  J_l(v) w = w + (1 − cos θ)/θ² v × w + (θ − sin θ)/θ³ v × (v × w),  θ = |v|
+//        ∂c/∂s   = g I + (g'/|s|) s sᵀ,  g = L sin|s|/|s|;       ω(∂φ) = d_i (the link);    ω(∂δ_k) = e_k
+//
+//    (u₁, u₂, l turned into world axes by w_i). First Levenberg–Marquardt, damped least squares in its
+//    3×3 form,
+//
+//        δx = −Jᵀ (J Jᵀ + λ I)⁻¹ r,   r = e − target,
+//
+//    a step accepted when |r| drops (then λ ← λ/3), else λ ← 10λ and retried; quadratic where the
+//    target is reached. Where it is not (r ≠ 0 at the minimum) Jᵀ J misses the curvature r·∂²e and LM
+//    crawls, so after 4 steps of under 0.1 % progress (or none) BFGS takes over on f = ½|r|², gradient
+//    g = Jᵀ r, from H₀ = (Jᵀ J + λ I)⁻¹ = (I − Jᵀ (J Jᵀ + λ I)⁻¹ J)/λ, with an Armijo line search and
+//    the update H ← (I − ρ s yᵀ) H (I − ρ y sᵀ) + ρ s sᵀ (ρ = 1/yᵀs), until f stops falling. A start on
+//    a cone's rim (FABRIK clamps there) is first pulled in to |c| = 0.995 L, where ∂|c|/∂|s| ≠ 0.
+//    A descent that ends short of the tolerance restarts from a repeatable pseudo-random pose inside the
+//    cones, up to `restarts` times, and stops after `patience` restarts in a row without a better pose.
+//    So an unreachable target (beyond the total length, or outside what the limits allow) gets the
+//    nearest pose found, reached = false and residual = its distance.
+//
+// Every returned pose has the exact link lengths and respects the limits. Scratch (positions, the 3 × 3n
+// Jacobian, the parameters, the 3n × 3n BFGS matrix) is allocated by the constructor: a solve does not
+// allocate.
 //
 //     versor::sim::Chain<> arm(3);
 //     for (int i = 0; i < 3; ++i) arm.link(i).pos(Vec(1, 0, 0));   // three unit links along x
@@ -21,6 +61,7 @@
 //     Vec tip = arm.end();                                          // ≈ the target
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -45,8 +86,9 @@ struct IKResult {
 template <class T>
 struct IKOptions {
   T tolerance = T(sizeof(T) < 8 ? 1e-5 : 1e-11);  // absolute distance (float: 1e-5)
-  int max_iterations = 6000;                      // in all, over the restarts
-  int restarts = 96;                              // after a stall (with joint limits)
+  int max_iterations = 6000;                      // in all: FABRIK sweeps and trial poses, over the restarts
+  int restarts = 96;                              // descents from pseudo-random poses, after the first
+  int patience = 12;                              // restarts in a row with no better pose end the search
 };
 
 template <class T = double>
@@ -60,11 +102,24 @@ class Chain {
       : joints_(n),
         links_(n),
         frames_(n),
-        limits_(n, T(3.14159265358979323846)),
+        limits_(n, kPi),
         p_(n + 1),
         q_(n + 1),
         len_(n),
-        best_(n) {}
+        best_(n),
+        cur_(n),
+        w_(n),
+        rest_(n),
+        u1_(n),
+        u2_(n),
+        jac_(3 * n),
+        x_(3 * n),
+        xt_(3 * n),
+        g_(3 * n),
+        d_(3 * n),
+        y_(3 * n),
+        hy_(3 * n),
+        h_(9 * n * n) {}
 
   [[nodiscard]] std::size_t size() const noexcept { return joints_.size(); }
   [[nodiscard]] Frame<T>& joint(std::size_t i) noexcept { return joints_[i]; }
@@ -76,6 +131,8 @@ class Chain {
   // The largest angle (radians) between joint i's link and its rest direction; π means free.
   [[nodiscard]] T& limit(std::size_t i) noexcept { return limits_[i]; }
   [[nodiscard]] T limit(std::size_t i) const noexcept { return limits_[i]; }
+  // Joint i's rest direction: its unit link vector in its own unrotated axes (e1 for a zero link).
+  [[nodiscard]] Vec rest(std::size_t i) const noexcept { return unit(link_vector(i)); }
 
   // Forward kinematics: the world motor of every joint (the thesis's fk loop, see the header).
   void fk() noexcept {
@@ -90,7 +147,8 @@ class Chain {
   }
   [[nodiscard]] Vec end() const noexcept { return origin_of(end_frame()); }
 
-  // FABRIK towards a world target (see the header). Changes only the joints' rotors; runs fk().
+  // FABRIK, then a descent (Levenberg–Marquardt, BFGS) with restarts, towards a world target (see the
+  // header). Changes only the joints' rotors; runs fk().
   IKResult<T> solve(const Vec& target, const IKOptions<T>& options = {}) noexcept {
     IKResult<T> result;
     const std::size_t n = size();
@@ -104,67 +162,370 @@ class Chain {
     for (std::size_t i = 0; i < n; ++i) p_[i] = position(i);
     p_[n] = end();
     T total = 0;
-    for (std::size_t i = 0; i < n; ++i) total += len_[i] = detail::length(p_[i + 1] - p_[i]);
+    bool free = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      total += len_[i] = detail::length(p_[i + 1] - p_[i]);
+      rest_[i] = rest(i);
+      u1_[i] = unit(detail::cross(rest_[i], std::abs(rest_[i][0]) < T(0.9) ? Vec(1, 0, 0) : Vec(0, 1, 0)));
+      u2_[i] = detail::cross(rest_[i], u1_[i]);  // u1 × u2 = rest
+      free = free && !limited(i);
+    }
     const Vec root = p_[0];
     const T distance = detail::length(target - root);
+    const T eps = std::numeric_limits<T>::epsilon();
+    // below this the residual is rounding: the target counts as reached
+    const T tolerance = std::max(options.tolerance, T(64) * eps * (T(1) + total));
+    best_residual_ = std::numeric_limits<T>::infinity();
+    int used = 0;
     if (distance > total) {  // out of reach: straighten towards the target
       for (std::size_t i = 0; i <= n; ++i) q_[i] = target;
       backward(root);
-      result.iterations = 1;
+      keep(detail::length(p_[n] - target));
+      used = 1;
     } else {
-      // FABRIK; with limits it can stall in a pose whose cones block the way, so a stalled run restarts
-      // from a deterministic pseudo-random pose inside the cones, keeping the best pose found.
-      T best = std::numeric_limits<T>::infinity();
-      int used = 0;
-      for (int attempt = 0; attempt < options.restarts + 1 && used < options.max_iterations; ++attempt) {
-        if (attempt > 0) perturb(static_cast<unsigned>(attempt));
-        T last = std::numeric_limits<T>::infinity();
-        int stalled = 0;
-        for (; used < options.max_iterations; ++used) {
-          // tip to base: q_n on the target, each q_i on the line to q_{i+1} at its link's length
-          q_[n] = target;
-          for (std::size_t i = n; i-- > 0;) q_[i] = towards(q_[i + 1], p_[i], len_[i]);
-          backward(root);  // base to tip, with the limits; p_ ← the new pose
-          const T r = detail::length(p_[n] - target);
-          if (r < best) {
-            best = r;
-            for (std::size_t i = 0; i < n; ++i) best_[i] = joints_[i].rot();
-          }
-          if (r <= options.tolerance) break;
-          stalled = r > last * (T(1) - T(1e-4)) ? stalled + 1 : 0;  // under 0.01% progress
-          last = r;
-          if (stalled > 40) break;
-        }
-        result.iterations = used + 1;
-        if (best <= options.tolerance) break;
-      }
-      for (std::size_t i = 0; i < n; ++i) joints_[i].rot(best_[i]);
+      fabrik(target, root, tolerance, options.max_iterations, used);
     }
+    // the straightened free chain is the nearest pose already; otherwise polish and search
+    if (best_residual_ > tolerance && !(distance > total && free)) {
+      restore_best();
+      descend(target, tolerance, options.max_iterations, used);
+      int idle = 0;
+      for (int k = 1; k <= options.restarts && best_residual_ > tolerance && used < options.max_iterations &&
+                      idle < options.patience;
+           ++k) {
+        const T before = best_residual_;
+        random_pose(static_cast<unsigned>(k));
+        descend(target, tolerance, options.max_iterations, used);
+        idle = best_residual_ < before * (T(1) - T(1e-7)) ? 0 : idle + 1;  // a new, lower minimum?
+      }
+    }
+    restore_best();
     fk();
+    result.iterations = std::max(used, 1);
     result.residual = detail::length(end() - target);
-    const T eps = std::numeric_limits<T>::epsilon();
-    result.reached = result.residual <= std::max(options.tolerance, T(64) * eps * (T(1) + total));
+    result.reached = result.residual <= tolerance;
     return result;
   }
 
  private:
-  // A pose inside the cones: joint i turned by up to 0.9 of its limit about a pseudo-random axis (an LCG
-  // seeded by the attempt, so solves are repeatable); p_ becomes that pose.
-  void perturb(unsigned seed) noexcept {
+  static constexpr T kPi = T(3.14159265358979323846);
+  static constexpr int kFabrikSweeps = 20;
+
+  bool limited(std::size_t i) const noexcept { return limits_[i] < kPi; }
+  T cone(std::size_t i) const noexcept { return std::max(limits_[i], T(0)); }
+
+  // Remember the current joint rotors if residual r is the best so far.
+  void keep(T r) noexcept {
+    if (!(r < best_residual_)) return;
+    best_residual_ = r;
+    for (std::size_t i = 0; i < size(); ++i) best_[i] = joints_[i].rot();
+  }
+  void restore_best() noexcept {
+    for (std::size_t i = 0; i < size(); ++i) joints_[i].rot(best_[i]);
+  }
+
+  // FABRIK sweeps from the current pose until the tolerance, a stall or kFabrikSweeps (its convergence
+  // is linear, LM's quadratic: LM finishes what FABRIK has not).
+  void fabrik(const Vec& target, const Vec& root, T tolerance, int max_iterations, int& used) noexcept {
+    const std::size_t n = size();
+    T last = std::numeric_limits<T>::infinity();
+    int stalled = 0;
+    for (int sweep = 0; sweep < kFabrikSweeps && used < max_iterations; ++sweep) {
+      ++used;
+      // tip to base: q_n on the target, each q_i on the line to q_{i+1} at its link's length
+      q_[n] = target;
+      for (std::size_t i = n; i-- > 0;) q_[i] = towards(q_[i + 1], p_[i], len_[i]);
+      backward(root);  // base to tip, with the limits; p_ ← the new pose
+      const T r = detail::length(p_[n] - target);
+      keep(r);
+      if (r <= tolerance) return;
+      stalled = r > last * (T(1) - T(1e-2)) ? stalled + 1 : 0;  // under 1% progress
+      last = r;
+      if (stalled >= 10) return;
+    }
+  }
+
+  // --- the descent in the cones' parameters (see the header) ---------------------------------------
+
+  // The rotor of a limited joint's parameters x = (s₁, s₂, φ): swing v after twist φ about the rest.
+  Rot joint_rotor(std::size_t i, const T* x) const noexcept {
+    const T s1 = x[0], s2 = x[1];
+    const T g = cone(i) * sinc(std::sqrt(s1 * s1 + s2 * s2));  // c = g s, |c| = L |sin |s||
+    const T c1 = g * s1, c2 = g * s2;
+    const Vec v = c1 * u2_[i] - c2 * u1_[i];
+    return Rot(rotor_of_vector(v) * ::versor::geo::Gen::rot(rest_[i], x[2]));
+  }
+  // The parameters of a rotor (its link direction clamped into the cone and pulled in from the rim).
+  void joint_parameters(std::size_t i, const Rot& r, T* x) const noexcept {
+    const Vec l = rest_[i];
+    const Vec d = l.spin(r);
+    const T ca = detail::dot(l, d);
+    const Vec perp = d - ca * l;
+    const T sa = detail::length(perp);
+    const T angle = std::atan2(sa, ca);
+    const T lim = cone(i);
+    const T frac = lim > T(0) ? std::min(angle / lim, T(0.995)) : T(0);  // off the rim: ∂|c|/∂|s| ≠ 0
+    const T rs = std::asin(frac);
+    T a1 = T(1), a2 = T(0);
+    if (sa > T(0)) a1 = detail::dot(perp, u1_[i]) / sa, a2 = detail::dot(perp, u2_[i]) / sa;
+    x[0] = rs * a1, x[1] = rs * a2;
+    // the twist: what is left of r after the smallest rotation taking l to d, a turn about l
+    const Rot tw(~::versor::geo::Gen::ratio(l, d) * r);
+    const T sh = -(tw[1] * l[2] - tw[2] * l[1] + tw[3] * l[0]);  // tw = cos φ/2 − sin φ/2 l I₃
+    x[2] = T(2) * std::atan2(sh, tw[0]);
+  }
+
+  // Set the joints to the rotors cur_ and run forward kinematics: frames_, p_ (p_n the end).
+  void apply_current() noexcept {
+    const std::size_t n = size();
+    for (std::size_t i = 0; i < n; ++i) {
+      joints_[i].rot(cur_[i]);
+      frames_[i] = world_of(i);
+      p_[i] = origin_of(frames_[i]);
+    }
+    p_[n] = end();
+  }
+
+  // The Jacobian of the end at the current pose (frames_, p_, cur_, x_): jac_[3i + k] = ∂e/∂x_{i,k}.
+  void jacobian() noexcept {
+    const std::size_t n = size();
+    const Vec e = p_[n];
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec q = e - p_[i];  // lever arm: ω at p_i moves e by ω × q
+      const Rot world(frames_[i][0], frames_[i][1], frames_[i][2], frames_[i][3]);
+      w_[i] = Rot(world * ~cur_[i]);  // the unrotated joint's world rotation
+      Vec* col = &jac_[3 * i];
+      if (!limited(i)) {  // world increments δ: ω = e_k
+        col[0] = Vec(T(0), -q[2], q[1]);
+        col[1] = Vec(q[2], T(0), -q[0]);
+        col[2] = Vec(-q[1], q[0], T(0));
+        continue;
+      }
+      const Vec U1 = u1_[i].spin(w_[i]), U2 = u2_[i].spin(w_[i]);
+      const Vec d = rest_[i].spin(world);  // the link's world direction: ω of the twist
+      const T s1 = x_[3 * i], s2 = x_[3 * i + 1];
+      const T rs = std::sqrt(s1 * s1 + s2 * s2);
+      const T lim = cone(i);
+      const T g = lim * sinc(rs), gr = lim * cos_minus_sinc_over_sq(rs);  // g, g'/|s|
+      const T c1 = g * s1, c2 = g * s2;
+      const Vec v = c1 * U2 - c2 * U1;
+      const T th = lim * std::abs(std::sin(rs));  // |v|
+      T a, b;  // (1 − cos θ)/θ², (θ − sin θ)/θ³; by their series where the differences cancel
+      if (th < T(0.05)) {
+        const T t2 = th * th;
+        a = T(0.5) - t2 / T(24) + t2 * t2 / T(720), b = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040);
+      } else {
+        a = (T(1) - std::cos(th)) / (th * th), b = (th - std::sin(th)) / (th * th * th);
+      }
+      for (int k = 0; k < 2; ++k) {
+        // ∂c/∂s_k = g e_k + (g'/|s|) s_k s
+        const T sk = k == 0 ? s1 : s2;
+        const T dc1 = (k == 0 ? g : T(0)) + gr * sk * s1, dc2 = (k == 1 ? g : T(0)) + gr * sk * s2;
+        const Vec dv = dc1 * U2 - dc2 * U1;
+        const Vec vw = detail::cross(v, dv);
+        const Vec omega = dv + a * vw + b * detail::cross(v, vw);  // J_l(v) ∂v
+        col[k] = detail::cross(omega, q);
+      }
+      col[2] = detail::cross(d, q);
+    }
+  }
+
+  // Set the joints to the trial parameters xt_ (limited joints: absolute; free joints: increments on
+  // cur_) and run forward kinematics; returns the end's offset from the target.
+  Vec trial(const Vec& target) noexcept {
+    for (std::size_t i = 0; i < size(); ++i) {
+      const T* x = &xt_[3 * i];
+      if (limited(i)) {
+        joints_[i].rot(joint_rotor(i, x));
+      } else {  // R ← w̃ exp(−½ δ I₃) w R: the world increment in the joint's own axes
+        const Vec local = Vec(x[0], x[1], x[2]).spin(Rot(~w_[i]));
+        joints_[i].rot(Rot(rotor_of_vector(local) * cur_[i]));
+      }
+      frames_[i] = world_of(i);
+    }
+    return end() - target;
+  }
+  // The trial becomes the current pose (cur_, x_, p_); free joints' increments restart from 0.
+  void accept_trial(T residual) noexcept {
+    const std::size_t n = size();
+    for (std::size_t i = 0; i < n; ++i) {
+      cur_[i] = joints_[i].rot();
+      p_[i] = origin_of(frames_[i]);
+      for (std::size_t k = 3 * i; k < 3 * i + 3; ++k) x_[k] = limited(i) ? xt_[k] : T(0);
+    }
+    p_[n] = end();
+    keep(residual);
+  }
+
+  // One local descent from the joints' current rotors (see the header): Levenberg–Marquardt while it
+  // makes progress, then BFGS; keeps the best pose.
+  void descend(const Vec& target, T tolerance, int max_iterations, int& used) noexcept {
+    const std::size_t n = size(), m = 3 * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      cur_[i] = joints_[i].rot();
+      if (limited(i)) {
+        joint_parameters(i, cur_[i], &x_[3 * i]);
+        cur_[i] = joint_rotor(i, &x_[3 * i]);
+      } else {
+        x_[3 * i] = x_[3 * i + 1] = x_[3 * i + 2] = T(0);
+      }
+    }
+    apply_current();
+    Vec r = p_[n] - target;
+    T rn = detail::length(r);
+    keep(rn);
+    // --- Levenberg–Marquardt: δx = −Jᵀ (J Jᵀ + λ I)⁻¹ r
+    T lambda = T(-1), scale = T(0);
+    int slow = 0;
+    T jj[6] = {};  // J Jᵀ, symmetric: 00 01 02 11 12 22
+    while (rn > tolerance && used < max_iterations) {
+      jacobian();
+      for (T& v : jj) v = T(0);
+      for (std::size_t c = 0; c < m; ++c) {
+        const Vec& j = jac_[c];
+        jj[0] += j[0] * j[0], jj[1] += j[0] * j[1], jj[2] += j[0] * j[2];
+        jj[3] += j[1] * j[1], jj[4] += j[1] * j[2], jj[5] += j[2] * j[2];
+      }
+      scale = (jj[0] + jj[3] + jj[5]) / T(3);
+      if (!(scale > T(0))) return;  // the end cannot move
+      if (lambda < T(0)) lambda = T(1e-3) * scale;
+      bool accepted = false;
+      while (used < max_iterations && lambda < T(1e12) * scale) {
+        ++used;
+        const Vec y = solve3(jj, lambda, r);
+        for (std::size_t c = 0; c < m; ++c) xt_[c] = x_[c] - detail::dot(jac_[c], y);
+        const Vec rt = trial(target);
+        const T rtn = detail::length(rt);
+        if (rtn < rn) {
+          // under 0.1% progress: a large residual, where Jᵀ J alone misjudges the curvature
+          slow = rtn > rn * (T(1) - T(1e-3)) ? slow + 1 : 0;
+          accept_trial(rtn);
+          r = rt, rn = rtn, accepted = true;
+          lambda = std::max(lambda / T(3), T(1e-15) * scale);
+          break;
+        }
+        lambda *= T(10);
+      }
+      if (!accepted || slow >= 4) break;
+    }
+    if (rn <= tolerance || used >= max_iterations) return;
+    // --- BFGS on f = ½|r|², gradient g = Jᵀ r, from H = (Jᵀ J + λ I)⁻¹ (Woodbury: (I − Jᵀ(J Jᵀ + λ I)⁻¹ J)/λ)
+    jacobian();
+    lambda = std::min(std::max(lambda, T(1e-6) * scale), scale);
+    for (std::size_t c = 0; c < m; ++c) g_[c] = detail::dot(jac_[c], r);
+    for (std::size_t b = 0; b < m; ++b) {
+      const Vec mj = solve3(jj, lambda, jac_[b]);
+      for (std::size_t a = 0; a < m; ++a) h_[a * m + b] = ((a == b ? T(1) : T(0)) - detail::dot(jac_[a], mj)) / lambda;
+    }
+    T f = T(0.5) * rn * rn;
+    int flat = 0;
+    while (rn > tolerance && used < max_iterations) {
+      T slope = T(0);
+      for (std::size_t a = 0; a < m; ++a) {
+        T v = T(0);
+        for (std::size_t b = 0; b < m; ++b) v -= h_[a * m + b] * g_[b];
+        d_[a] = v, slope += v * g_[a];
+      }
+      if (!(slope < T(0))) {  // H lost positive definiteness (rounding): restart it as a gradient step
+        for (std::size_t a = 0; a < m; ++a) {
+          for (std::size_t b = 0; b < m; ++b) h_[a * m + b] = a == b ? T(1) / lambda : T(0);
+          d_[a] = -g_[a] / lambda;
+        }
+        slope = T(0);
+        for (std::size_t a = 0; a < m; ++a) slope += d_[a] * g_[a];
+        if (!(slope < T(0))) return;  // zero gradient: a stationary pose
+      }
+      // backtracking (Armijo) line search along d
+      T step = T(1);
+      bool accepted = false;
+      T ft = f;
+      for (int tries = 0; tries < 40 && used < max_iterations; ++tries, step *= T(0.5)) {
+        ++used;
+        for (std::size_t c = 0; c < m; ++c) xt_[c] = x_[c] + step * d_[c];
+        const Vec rt = trial(target);
+        const T rtn = detail::length(rt);
+        ft = T(0.5) * rtn * rtn;
+        if (ft <= f + T(1e-4) * step * slope) {
+          accept_trial(rtn);
+          r = rt, rn = rtn, accepted = true;
+          break;
+        }
+      }
+      if (!accepted) return;  // no descent left: a minimum, to rounding
+      flat = f - ft <= T(1e-13) * f ? flat + 1 : 0;
+      f = ft;
+      if (flat >= 3) return;
+      // the new gradient; y = g' − g, s = step d; BFGS update of the inverse Hessian H
+      jacobian();
+      T sy = T(0), yy = T(0), ss = T(0);
+      for (std::size_t c = 0; c < m; ++c) {
+        const T gn = detail::dot(jac_[c], r);
+        const T y = gn - g_[c];
+        g_[c] = gn, y_[c] = y;
+        sy += step * d_[c] * y, yy += y * y, ss += step * step * d_[c] * d_[c];
+      }
+      if (!(sy > T(1e-12) * std::sqrt(yy * ss))) continue;  // no positive curvature seen: keep H
+      const T rho = T(1) / sy;
+      T yhy = T(0);
+      for (std::size_t a = 0; a < m; ++a) {
+        T v = T(0);
+        for (std::size_t b = 0; b < m; ++b) v += h_[a * m + b] * y_[b];
+        hy_[a] = v, yhy += y_[a] * v;
+      }
+      // H ← (I − ρ s yᵀ) H (I − ρ y sᵀ) + ρ s sᵀ  =  H − ρ (s (Hy)ᵀ + (Hy) sᵀ) + (ρ² yᵀHy + ρ) s sᵀ
+      const T k = rho * rho * yhy + rho;
+      for (std::size_t a = 0; a < m; ++a) {
+        const T sa = step * d_[a], hya = hy_[a];
+        for (std::size_t b = 0; b < m; ++b) {
+          const T sb = step * d_[b], hyb = hy_[b];
+          h_[a * m + b] += k * sa * sb - rho * (sa * hyb + hya * sb);
+        }
+      }
+    }
+  }
+
+  // (J Jᵀ + λ I)⁻¹ v for the symmetric 3×3 J Jᵀ stored as 00 01 02 11 12 22 (by the adjugate).
+  static Vec solve3(const T* jj, T lambda, const Vec& v) noexcept {
+    const T m00 = jj[0] + lambda, m01 = jj[1], m02 = jj[2], m11 = jj[3] + lambda, m12 = jj[4], m22 = jj[5] + lambda;
+    const T i00 = m11 * m22 - m12 * m12, i01 = m02 * m12 - m01 * m22, i02 = m01 * m12 - m02 * m11;
+    const T i11 = m00 * m22 - m02 * m02, i12 = m01 * m02 - m00 * m12, i22 = m00 * m11 - m01 * m01;
+    const T k = T(1) / (m00 * i00 + m01 * i01 + m02 * i02);
+    return Vec(k * (i00 * v[0] + i01 * v[1] + i02 * v[2]), k * (i01 * v[0] + i11 * v[1] + i12 * v[2]),
+               k * (i02 * v[0] + i12 * v[1] + i22 * v[2]));
+  }
+
+  // A repeatable pseudo-random pose inside the cones (an LCG seeded by the restart): a limited joint's
+  // link uniform over 0.95 of its cone's disk of directions, twist uniform; a free joint turned by up to π.
+  void random_pose(unsigned seed) noexcept {
     unsigned x = 2654435761u * (seed + 1u);
     auto next = [&x]() {
       x = 1664525u * x + 1013904223u;
-      return T(x >> 8) / T(1u << 24) * T(2) - T(1);  // in [−1, 1)
+      return T(x >> 8) / T(1u << 24);  // in [0, 1)
     };
+    T par[3];
     for (std::size_t i = 0; i < size(); ++i) {
-      const Vec axis = unit(Vec(next(), next(), next()));
-      const T reach = std::min(limits_[i], T(3.14159265358979323846));
-      joints_[i].rot(::versor::geo::Gen::rot(axis, T(0.9) * reach * next()));
+      if (limited(i)) {
+        const T rs = std::asin(T(0.95) * std::sqrt(next())), psi = T(2) * kPi * next();
+        par[0] = rs * std::cos(psi), par[1] = rs * std::sin(psi), par[2] = kPi * (T(2) * next() - T(1));
+        joints_[i].rot(joint_rotor(i, par));
+      } else {
+        const Vec axis = unit(Vec(T(2) * next() - T(1), T(2) * next() - T(1), T(2) * next() - T(1)));
+        joints_[i].rot(::versor::geo::Gen::rot(axis, kPi * (T(2) * next() - T(1))));
+      }
     }
-    fk();
-    for (std::size_t i = 0; i < size(); ++i) p_[i] = position(i);
-    p_[size()] = end();
   }
+
+  // exp(−½ v I₃): the turn by |v| about v.
+  static Rot rotor_of_vector(const Vec& v) noexcept {
+    return ::versor::geo::Gen::rot(cga_t::Biv<T>(T(-0.5) * v[2], T(0.5) * v[1], T(-0.5) * v[0]));
+  }
+  static T sinc(T x) noexcept { return std::abs(x) < T(1e-4) ? T(1) - x * x / T(6) : std::sin(x) / x; }
+  // (cos x − sin x / x)/x², accurate near 0 (→ −1/3)
+  static T cos_minus_sinc_over_sq(T x) noexcept {
+    const T x2 = x * x;
+    return std::abs(x) < T(0.05) ? T(-1) / T(3) + x2 / T(30) - x2 * x2 / T(840) : (std::cos(x) - std::sin(x) / x) / x2;
+  }
+
   static Vec origin_of(const Mot& m) noexcept { return detail::position(cga_t::Pnt<T>(T(0), T(0), T(0), T(1), T(0)).spin(m)); }
   Mot world_of(std::size_t i) const noexcept {
     return i == 0 ? Mot(base_.mot() * joints_[0].mot()) : Mot(frames_[i - 1] * links_[i - 1].mot() * joints_[i].mot());
@@ -189,7 +550,7 @@ class Chain {
       const Rot w(placed[0], placed[1], placed[2], placed[3]);  // its rotation part
       if (len_[i] > T(0)) {
         // the link's direction in the joint's unrotated frame (rest) and now, in world axes
-        const Vec rest_local = unit(link_vector(i));
+        const Vec rest_local = rest_[i];
         const Vec rest = rest_local.spin(w);
         const Vec now = rest_local.spin(Rot(w * jr));
         Vec want = q_[i + 1] - p_[i];
@@ -215,7 +576,8 @@ class Chain {
   }
   // d turned towards r until it is at most `limit` radians from r.
   static Vec clamp_cone(const Vec& d, const Vec& r, T limit) noexcept {
-    if (!(limit < T(3.14159265358979323846))) return d;
+    if (!(limit < kPi)) return d;
+    limit = std::max(limit, T(0));
     const T c = detail::dot(d, r);
     if (c >= std::cos(limit)) return d;
     Vec side = d - c * r;
@@ -233,9 +595,15 @@ class Chain {
   std::vector<Frame<T>> joints_, links_;
   std::vector<Mot> frames_;
   std::vector<T> limits_;
-  std::vector<Vec> p_, q_;  // scratch of the solver, allocated here
+  // scratch of the solver, allocated here
+  std::vector<Vec> p_, q_;  // joint positions (p_n the end); FABRIK's forward pass
   std::vector<T> len_;
-  std::vector<Rot> best_;  // the best pose of a solve
+  std::vector<Rot> best_, cur_, w_;   // best pose; LM's accepted rotors; unrotated joints' world rotations
+  std::vector<Vec> rest_, u1_, u2_;   // rest directions and bases of their normal planes (joint axes)
+  std::vector<Vec> jac_;              // the 3 × 3n Jacobian, one column per parameter
+  std::vector<T> x_, xt_;             // the parameters and the trial parameters
+  std::vector<T> g_, d_, y_, hy_, h_;  // BFGS: gradient, direction, y, H y, the 3n × 3n inverse Hessian
+  T best_residual_ = T(0);
 };
 
 }  // namespace versor::sim

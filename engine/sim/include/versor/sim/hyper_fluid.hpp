@@ -7,22 +7,50 @@
 //                               σ = 1 + 2 s·x + |s|²|x|²
 //
 // A point the boost would send through infinity (σ ≤ 0) is left where it is. Likewise a field of dual
-// lines L (twists) moves points by the interpolated motor exp(dt L(x)) (Gen::mot), and its flow velocity
-// at x, v = ω × x − 2d (ω = −2 axis(B), d the direction part: L = B + d), carries the twist field along
-// itself (TwistField::step: diffuse and advect; a single twist's flow is rigid, so divergence-free, but
-// blends of twists are not projected).
+// lines L = B + d (twists; B the e12, e13, e23 part, d the e_i∧ni part) moves points by the interpolated
+// motor exp(dt L(x)) (Gen::mot). The velocity of x under exp(t L) is that of an infinitesimal screw,
+//
+//     v(x) = t + ω × x,   ω = −2 axis(B) = −2 (b23, −b13, b12),   t = −2 d       (twist_velocity)
+//
+// and TwistField keeps the flow its twists induce incompressible too. Each cell's twist gives the
+// velocity at the cell, u_c = t_c + ω_c × x_c. Read as the flux through the cell's upper faces (as
+// stable_fluid.hpp reads velocities) this is exact for a rigid field: component k of ω × x does not
+// depend on x_k, so it is the same at the centre and at the face c + ½h e_k. A rigid motion is
+// divergence-free, so the field's own, r(x) = ū + ω̄ × (x − x̄) (ū the mean of the u_c, ω̄ of the ω_c, x̄
+// the grid's centre), is set aside: the rest,
+//
+//     u′_c = u_c − r(x_c),
+//
+// is projected with the closed walls of project() (the box moves with r, and nothing crosses its walls
+// relative to it), and each cell keeps its rotation ω_c and takes the translation
+//
+//     t_c ← u′_c(projected) + r(x_c) − ω_c × x_c,   i.e. d_c = −½ t_c
+//
+// (the correction −∇p is a velocity, a translation at the cell: it goes into t, and the rotation, which
+// also turns what the twist carries, stays as it was). The projection leaves r as it was — ω̄ because
+// every ω_c is kept, ū because a divergence-free flow with closed walls has mean 0 (Σ_c u′_c = −Σ_c x_c
+// div_c, summing by parts; to the sweeps' convergence) — so projecting twice is projecting once, and a uniform twist field (rigid,
+// so incompressible) is left as it is. TwistField::step is diffuse, advect along the induced flow,
+// project.
 //
 //     versor::sim::HyperFluid<float> hf(32, 32, 32, 2.0f / 31, Vec(-1, -1, -1));   // the cube [−1, 1]³
 //     hf.velocity()(0, 0, 0) = cgaf::Tnv(0.3f, 0, 0);
 //     hf.step(1.0f / 60);
 //     hf.warp(xs, ys, zs, n, 1.0f / 60);          // bend a mesh of n points
+//     versor::sim::TwistField<float> tf(32, 32, 32, 2.0f / 31, Vec(-1, -1, -1));
+//     tf.twists()(3, 4, 5) = cgaf::Dll(0, 0, 0.5f, 0, 0.1f, 0);
+//     tf.step(1.0f / 60);                          // diffuse, advect, project
+//     tf.warp(xs, ys, zs, n, 1.0f / 60);           // screw the mesh along
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 
 #include "versor/ga/ga.hpp"
 #include "versor/geo/gen.hpp"
+#include "versor/sim/detail/geometry.hpp"
 #include "versor/sim/field.hpp"
 #include "versor/sim/stable_fluid.hpp"
 
@@ -83,7 +111,8 @@ class HyperFluid : public Fluid<cga_t::Tnv<T>> {
   void warp(T* x, T* y, T* z, std::size_t n, T dt) const noexcept { boost_points(this->velocity(), dt, x, y, z, n); }
 };
 
-// A field of twists, carried along its own flow and smoothed; it moves points by exp(dt L(x)).
+// A field of twists, carried along its own flow, smoothed and kept incompressible (see the header); it
+// moves points by exp(dt L(x)).
 template <class T>
 class TwistField {
  public:
@@ -91,35 +120,100 @@ class TwistField {
   using Vec = cga_t::Vec<T>;
 
   T viscosity = T(0);
-  int sweeps = 20;
+  int sweeps = 20;  // Gauss–Seidel sweeps of diffusion and of projection
 
   explicit TwistField(int nx, int ny = 1, int nz = 1, T spacing = T(1), const Vec& origin = Vec(0, 0, 0))
-      : twists_(nx, ny, nz, spacing, origin), flow_(nx, ny, nz, spacing, origin) {}
+      : twists_(nx, ny, nz, spacing, origin),
+        flow_(nx, ny, nz, spacing, origin),
+        pressure_(nx, ny, nz, spacing, origin),
+        divergence_(nx, ny, nz, spacing, origin) {}
 
   [[nodiscard]] Field<Dll>& twists() noexcept { return twists_; }
   [[nodiscard]] const Field<Dll>& twists() const noexcept { return twists_; }
+  // The induced flow u_c = t_c + ω_c × x_c, as of the last step(), project() or max_divergence().
+  [[nodiscard]] const Field<Vec>& flow() const noexcept { return flow_; }
+  [[nodiscard]] const Field<T>& pressure() const noexcept { return pressure_; }
 
+  // Diffuse, advect along the induced flow, project.
   void step(T dt) noexcept {
     const T h = twists_.spacing();
     diffuse(twists_, dt * viscosity / (h * h), sweeps);
-    // the flow at the faces (the staggered reading of advect): velocity of each face's centre
+    induce(Vec(0, 0, 0), Vec(0, 0, 0), Vec(0, 0, 0));
+    advect(twists_, flow_, dt);
+    project();
+  }
+
+  // Make the induced flow divergence-free (see the header): project it less the field's rigid motion
+  // r, then give each twist the translation that, with its own rotation, induces the result.
+  void project() noexcept {
+    Vec u_mean, w_mean, centre;
+    rigid(u_mean, w_mean, centre);
+    induce(u_mean, w_mean, centre);  // u′ = u − r
+    versor::sim::project(flow_, pressure_, divergence_, sweeps);
     for (int k = 0; k < twists_.nz(); ++k)
       for (int j = 0; j < twists_.ny(); ++j)
         for (int i = 0; i < twists_.nx(); ++i) {
-          const Vec c = twists_.position(i, j, k);
-          const Dll& l = twists_(i, j, k);
-          const T half = T(0.5) * h;
-          flow_(i, j, k) = Vec(twist_velocity(l, Vec(c[0] + half, c[1], c[2]))[0],
-                               twist_velocity(l, Vec(c[0], c[1] + half, c[2]))[1],
-                               twist_velocity(l, Vec(c[0], c[1], c[2] + half))[2]);
+          const std::size_t c = twists_.index(i, j, k);
+          Dll& l = twists_.data()[c];
+          const Vec x = twists_.position(i, j, k);
+          // t = u′ + r(x) − ω × x  (ω kept), stored as d = −½ t
+          const Vec t = flow_.data()[c] + u_mean + detail::cross(w_mean, Vec(x - centre)) - detail::cross(rotation(l), x);
+          l[3] = T(-0.5) * t[0], l[4] = T(-0.5) * t[1], l[5] = T(-0.5) * t[2];
+          flow_.data()[c] = twist_velocity(l, x);
         }
-    advect(twists_, flow_, dt);
   }
+
+  // The largest |div| over the cells of the induced flow less the field's rigid motion, walls closed
+  // (what project() drives to 0; 0 for a uniform field). Leaves flow() the induced flow.
+  [[nodiscard]] T max_divergence() noexcept {
+    Vec u_mean, w_mean, centre;
+    rigid(u_mean, w_mean, centre);
+    induce(u_mean, w_mean, centre);
+    divergence(flow_, divergence_);
+    T m = T(0);
+    for (std::size_t c = 0; c < divergence_.size(); ++c) m = std::max(m, std::abs(divergence_.data()[c]));
+    induce(Vec(0, 0, 0), Vec(0, 0, 0), centre);
+    return m;
+  }
+
   void warp(T* x, T* y, T* z, std::size_t n, T dt) const noexcept { twist_points(twists_, dt, x, y, z, n); }
 
+  // A twist's rotation ω = −2 axis(B) and translation t = −2d (its flow is t + ω × x).
+  [[nodiscard]] static constexpr Vec rotation(const Dll& l) noexcept { return Vec(T(-2) * l[2], T(2) * l[1], T(-2) * l[0]); }
+  [[nodiscard]] static constexpr Vec translation(const Dll& l) noexcept { return Vec(T(-2) * l[3], T(-2) * l[4], T(-2) * l[5]); }
+
  private:
+  // flow_ ← each cell's induced velocity less the rigid motion u0 + ω0 × (x − centre) (0, 0: the flow
+  // itself). It is also the flux through the cell's upper faces (see the header), as advect and project
+  // read it.
+  void induce(const Vec& u0, const Vec& w0, const Vec& centre) noexcept {
+    for (int k = 0; k < twists_.nz(); ++k)
+      for (int j = 0; j < twists_.ny(); ++j)
+        for (int i = 0; i < twists_.nx(); ++i) {
+          const std::size_t c = twists_.index(i, j, k);
+          const Vec x = twists_.position(i, j, k);
+          flow_.data()[c] = twist_velocity(twists_.data()[c], x) - u0 - detail::cross(w0, Vec(x - centre));
+        }
+  }
+  // The field's rigid motion r(x) = ū + ω̄ × (x − x̄): mean velocity, mean rotation, the grid's centre.
+  void rigid(Vec& u_mean, Vec& w_mean, Vec& centre) const noexcept {
+    u_mean = w_mean = Vec(0, 0, 0);
+    for (int k = 0; k < twists_.nz(); ++k)
+      for (int j = 0; j < twists_.ny(); ++j)
+        for (int i = 0; i < twists_.nx(); ++i) {
+          const Dll& l = twists_(i, j, k);
+          u_mean += twist_velocity(l, twists_.position(i, j, k));
+          w_mean += rotation(l);
+        }
+    const T r = T(1) / T(twists_.size());
+    u_mean *= r, w_mean *= r;
+    const T h = T(0.5) * twists_.spacing();
+    centre = twists_.origin() + Vec(h * T(twists_.nx() - 1), h * T(twists_.ny() - 1), h * T(twists_.nz() - 1));
+  }
+
   Field<Dll> twists_;
   Field<Vec> flow_;
+  Field<T> pressure_, divergence_;
 };
 
 }  // namespace versor::sim
