@@ -5,13 +5,19 @@
 #include <sstream>
 #include <versor/ga/runtime/evaluator.hpp>
 #include <versor/ga/runtime/format.hpp>
+#include <versor/ga/runtime/registry.hpp>
 
 namespace versor::app {
 
 namespace rt = ::versor::ga::runtime;
 
 int run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
-  rt::Session session;
+  rt::AlgebraId algebra;
+  if (!rt::algebra_from_name(options.algebra, algebra)) {
+    err << "error: unknown algebra '" << options.algebra << "' (the algebras are cga and g3)\n";
+    return 1;
+  }
+  rt::Session session(algebra);
   rt::Value value;
   rt::Error error;
   bool ran = false;
@@ -36,7 +42,7 @@ int run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
     if (!run(options.expression)) return 1;
   }
   if (!ran) return 1;
-  out << (options.json ? rt::to_json(value) : rt::to_text(value)) << '\n';
+  out << (options.json ? rt::to_json(value) : rt::to_text(value, algebra)) << '\n';
   return 0;
 }
 

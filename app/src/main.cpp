@@ -3,7 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#ifdef VERSOR_HAVE_AUDIO
 #include "devices.hpp"
+#endif
 #include "eval.hpp"
 #include "table.hpp"
 #include "tour.hpp"
@@ -16,22 +18,28 @@ int main(int argc, char** argv) {
 
   versor::app::EvalOptions eval_options;
   auto* eval = app.add_subcommand("eval", "evaluate an expression of the algebra (docs/expressions.md)");
-  eval->add_flag("--json", eval_options.json, "print one JSON object: type, grades, coefficients");
+  eval->add_option("--algebra", eval_options.algebra, "the algebra of numbers, constants and constructors: cga (default) or g3");
+  eval->add_flag("--json", eval_options.json, "print one JSON object: type, grades, coefficients, algebra");
   eval->add_option("--file", eval_options.file, "run the program in this file first");
   eval->add_option("expression", eval_options.expression, "the expression, e.g. \"point(1,0,0) ^ point(0,1,0)\"");
 
   versor::app::TableOptions table_options;
   auto* table = app.add_subcommand("table", "one-operation expressions of named types that make each type (thesis App. A)");
+  table->add_option("--algebra", table_options.algebra, "the algebra whose named types are listed: cga (default) or g3");
   table->add_flag("--json", table_options.json, "print a JSON object {type: [expressions]}");
   table->add_option("--from", table_options.from, "what one operation makes from these types, e.g. Cir,Pnt");
   table->add_option("type", table_options.type, "only this type");
 
+#ifdef VERSOR_HAVE_AUDIO
   auto* devices = app.add_subcommand("devices", "list the audio output devices (PortAudio: JACK, ALSA)");
+#endif
 
   CLI11_PARSE(app, argc, argv);
   if (*tour) return versor::app::run_tour(std::cout) == 0 ? 0 : 1;
   if (*eval) return versor::app::run_eval(eval_options, std::cout, std::cerr);
   if (*table) return versor::app::run_table(table_options, std::cout, std::cerr);
+#ifdef VERSOR_HAVE_AUDIO
   if (*devices) return versor::app::run_devices(std::cout, std::cerr);
+#endif
   return 0;
 }

@@ -1,6 +1,7 @@
 // Benchmarks of the run-time layer: ns per product through the dispatch table (product_into on
-// type-erased values), the same product compiled for the types, and the generic sparse product; the
-// `versor table` query for every type; parsing and evaluating a 20-token expression.
+// type-erased values), the same product compiled for the types, and the generic sparse product (CGA
+// pairs, and two G3 pairs through G3's table); the `versor table` query for every type; parsing and
+// evaluating a 20-token expression.
 //
 // Inputs are random values in arrays, cycled through, so every iteration does the full work.
 // `--summary` prints a table of medians (5 repetitions) against the targets: dispatched within
@@ -92,6 +93,15 @@ void BM_Generic_InfLcCir(benchmark::State& s) { generic<Inf, Cir>(s, rt::BinaryO
 void BM_Compiled_MotMulPnt(benchmark::State& s) { compile_time<Mot, Pnt>(s, gp); }
 void BM_Dispatched_MotMulPnt(benchmark::State& s) { dispatched<Mot, Pnt>(s, rt::BinaryOp::geometric); }
 void BM_Generic_MotMulPnt(benchmark::State& s) { generic<Mot, Pnt>(s, rt::BinaryOp::geometric); }
+// G3: its rotor times a vector (an unnamed result, {e1,e2,e3,e123}) and two rotors.
+using G3Vec = versor::ga::MV<versor::ga::G3, versor::ga::G3::named[1].set>;
+using G3Rot = versor::ga::MV<versor::ga::G3, versor::ga::G3::named[4].set>;
+void BM_Compiled_G3RotMulVec(benchmark::State& s) { compile_time<G3Rot, G3Vec>(s, gp); }
+void BM_Dispatched_G3RotMulVec(benchmark::State& s) { dispatched<G3Rot, G3Vec>(s, rt::BinaryOp::geometric); }
+void BM_Generic_G3RotMulVec(benchmark::State& s) { generic<G3Rot, G3Vec>(s, rt::BinaryOp::geometric); }
+void BM_Compiled_G3RotMulRot(benchmark::State& s) { compile_time<G3Rot, G3Rot>(s, gp); }
+void BM_Dispatched_G3RotMulRot(benchmark::State& s) { dispatched<G3Rot, G3Rot>(s, rt::BinaryOp::geometric); }
+void BM_Generic_G3RotMulRot(benchmark::State& s) { generic<G3Rot, G3Rot>(s, rt::BinaryOp::geometric); }
 BENCHMARK(BM_Compiled_PntWedgePnt);
 BENCHMARK(BM_Dispatched_PntWedgePnt);
 BENCHMARK(BM_Generic_PntWedgePnt);
@@ -107,6 +117,12 @@ BENCHMARK(BM_Generic_InfLcCir);
 BENCHMARK(BM_Compiled_MotMulPnt);
 BENCHMARK(BM_Dispatched_MotMulPnt);
 BENCHMARK(BM_Generic_MotMulPnt);
+BENCHMARK(BM_Compiled_G3RotMulVec);
+BENCHMARK(BM_Dispatched_G3RotMulVec);
+BENCHMARK(BM_Generic_G3RotMulVec);
+BENCHMARK(BM_Compiled_G3RotMulRot);
+BENCHMARK(BM_Dispatched_G3RotMulRot);
+BENCHMARK(BM_Generic_G3RotMulRot);
 
 // `versor table` for all types: every producer of every named type.
 void BM_TableAllTypes(benchmark::State& state) {
@@ -135,7 +151,7 @@ void print_summary(const versor::bench::Medians& rep) {
   const auto get = [&](const std::string& n) { return rep.wall(n); };
   std::printf("\nSummary (medians of 5 repetitions, ns per operation, double)\n");
   std::printf("%-14s %10s %11s %9s %8s %7s\n", "product", "compiled", "dispatched", "generic", "ratio", "<= 3x");
-  for (const char* p : {"PntWedgePnt", "MotMulMot", "ParMulPar", "InfLcCir", "MotMulPnt"}) {
+  for (const char* p : {"PntWedgePnt", "MotMulMot", "ParMulPar", "InfLcCir", "MotMulPnt", "G3RotMulVec", "G3RotMulRot"}) {
     const double c = get(std::string("BM_Compiled_") + p), d = get(std::string("BM_Dispatched_") + p),
                  g = get(std::string("BM_Generic_") + p);
     const double ratio = c > 0 ? d / c : 0;

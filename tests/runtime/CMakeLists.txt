@@ -1,7 +1,10 @@
-# Tests of the run-time layer: the dispatch table against the compile-time products and the reference
-# model, the expression language (each construct, each error), the JSON format, the CLI, the parser corpus.
+# Tests of the run-time layer: the dispatch tables (CGA and G3) against the compile-time products and the
+# reference model, the expression language (each construct, each error), G3 sessions and the mixing of
+# algebras, the garden's functions by namespace name (curved spaces, Round::split, ...), the JSON format,
+# the CLI, the parser corpus.
 add_executable(runtime_tests
-  dispatch_test.cpp language_test.cpp errors_test.cpp json_test.cpp cli_test.cpp corpus_test.cpp)
+  dispatch_test.cpp language_test.cpp errors_test.cpp json_test.cpp cli_test.cpp corpus_test.cpp
+  g3_test.cpp garden_test.cpp)
 target_link_libraries(runtime_tests PRIVATE versor::runtime versor::ga_reference GTest::gtest_main)
 target_compile_options(runtime_tests PRIVATE -O1)
 target_compile_definitions(runtime_tests PRIVATE

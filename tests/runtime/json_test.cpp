@@ -121,12 +121,12 @@ Value eval(const std::string& src) {
 
 TEST(Json, ExactFormatOfAPoint) {
   EXPECT_EQ(to_json(eval("point(1, 0, 0)")),
-            R"({"type": "Pnt", "grades": [1], "coefficients": {"e1": 1, "no": 1, "ni": 0.5}})");
+            R"({"type": "Pnt", "grades": [1], "coefficients": {"e1": 1, "no": 1, "ni": 0.5}, "algebra": "CGA"})");
 }
 
 TEST(Json, UnnamedTypeIsNullAndBladesAreOuterProductsOfTheNullBasis) {
   const std::string s = to_json(eval("1 + (e1 ^ no) + 2 * (no ^ ni) + I"));
-  EXPECT_EQ(s, R"({"type": null, "grades": [0, 2, 5], "coefficients": {"1": 1, "e1^no": 1, "no^ni": 2, "e1^e2^e3^no^ni": 1}})");
+  EXPECT_EQ(s, R"({"type": null, "grades": [0, 2, 5], "coefficients": {"1": 1, "e1^no": 1, "no^ni": 2, "e1^e2^e3^no^ni": 1}, "algebra": "CGA"})");
 }
 
 TEST(Json, SeventeenSignificantDigitsRoundTrip) {
@@ -157,7 +157,7 @@ TEST(Json, ZeroCoefficientsAreOmittedAndValuesParseBack) {
   EXPECT_EQ(j.at("coefficients")->members.size(), nonzero);
   EXPECT_LT(nonzero, static_cast<std::size_t>(v.size));
   // Zero: no coefficients at all.
-  EXPECT_EQ(to_json(eval("0 * e1")), R"({"type": null, "grades": [1], "coefficients": {}})");
+  EXPECT_EQ(to_json(eval("0 * e1")), R"({"type": null, "grades": [1], "coefficients": {}, "algebra": "CGA"})");
 }
 
 TEST(Json, TableOfProducersParsesBack) {

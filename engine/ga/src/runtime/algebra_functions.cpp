@@ -1,6 +1,7 @@
 // The algebra's functions in the language (dual, undual, inv, rev, grade, exp, log, norms, sandwiches,
-// meet, plunge, Op::project, numbers) and the constructors (point, vec, biv, dls, dlp, dll, trs, rot, mot,
-// dil, trv, bst, and every named type from all its coefficients).
+// meet, plunge, Op::project, Op::sign, Interp::linear, the conversions cga and g3, numbers) and the CGA
+// constructors (point, vec, biv, dls, dlp, dll, trs, rot, mot, dil, trv, bst, and every named type from
+// all its coefficients). Functions of `any` value work in the value's algebra (CGA or G3).
 #include <cmath>
 #include <string>
 #include <versor/cga.hpp>
@@ -33,28 +34,6 @@ using cga::Vec;
 
 #define VERSOR_FN(...) overload([] __VA_ARGS__)
 
-Checked fail(std::string why) { return {Value{}, std::move(why)}; }
-Checked ok(const Value& v) { return {v, {}}; }
-
-// Empty when A Ã = 1 (a unit versor), else the reason.
-std::string unit_versor_problem(const Value& a) {
-  const Value n = product(BinaryOp::geometric, a, unary(UnaryOp::reverse, a));
-  const double s = n.get(0);
-  const double off = max_abs(grade_part(n, ~1u));
-  if (std::abs(s - 1) <= 1e-9 && off <= 1e-9) return {};
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.6g", s);
-  if (off > 1e-9) return "the log of a non-versor (A~A is not a scalar)";
-  return std::string("the log of a non-versor (A~A = ") + buf + "; log needs a unit versor, A~A = 1: normalise it first)";
-}
-
-template <class X, class F>
-Checked log_of(const X& x, F&& f) {
-  const Value v = Value::from(x);
-  if (std::string why = unit_versor_problem(v); !why.empty()) return fail(why);
-  return ok(Value::from(f(x)));
-}
-
 Checked inverse_of(const Value& a) {
   Value out;
   std::string why;
@@ -68,7 +47,7 @@ Value sandwich_of(const Value& v, const Value& x) {
 
 // The blades of s only (the rest dropped): spin and reflect keep the type of what they move.
 Value keep_blades(const Value& x, BladeSet s) {
-  Value r = Value::zero(s);
+  Value r = Value::zero(s, x.algebra);
   for (int k = 0; k < r.size; ++k) r.c[static_cast<std::size_t>(k)] = x.get(r.blade_at(k));
   return r;
 }
@@ -78,18 +57,37 @@ Checked number_result(double r, const char* what) {
   return ok(Value::scalar(r));
 }
 
-// The named type T from all its coefficients: Pnt(1, 2, 3, 1, 7).
-template <int T>
+}  // namespace
+
+// The named type T of algebra A from all its coefficients: Pnt(1, 2, 3, 1, 7).
+template <AlgebraId A, int T>
 bool from_coefficients(const Value* args, Value& out, std::string&) {
-  out = Value::zero(type_set(T));
+  out = Value::zero(type_set(A, T), A);
   for (int k = 0; k < out.size; ++k) out.c[static_cast<std::size_t>(k)] = args[k].get(0);
   return true;
 }
 
-}  // namespace
+// Every named type of algebra A by its short and long name, from all its coefficients in blade order.
+template <AlgebraId A>
+void add_named_constructors(std::vector<Function>& out) {
+  [&]<std::size_t... T>(std::index_sequence<T...>) {
+    (
+        [&] {
+          Overload o;
+          o.count = static_cast<std::uint8_t>(set_size(type_set(A, T)));
+          for (std::size_t i = 0; i < o.count; ++i) o.params[i] = param_number;
+          o.algebras = algebra_bit(A);
+          o.impl = &from_coefficients<A, static_cast<int>(T)>;
+          out.push_back({type_name(A, T), "the named type from all its coefficients", {o}});
+          if (type_long_name(A, T) != type_name(A, T)) out.push_back({type_long_name(A, T), "", {o}});
+        }(),
+        ...);
+  }(std::make_index_sequence<static_cast<std::size_t>(type_count_of(A))>{});
+}
+template void add_named_constructors<AlgebraId::g3>(std::vector<Function>& out);
 
 void add_algebra_functions(std::vector<Function>& out) {
-  out.push_back({"dual", "A I⁻¹ = −A I (I = e1∧e2∧e3∧no∧ni)",
+  out.push_back({"dual", "A I⁻¹ = −A I (I the pseudoscalar: e1∧e2∧e3∧no∧ni in CGA, e1∧e2∧e3 in G3)",
                  {VERSOR_FN((const Value& a) { return unary(UnaryOp::dual, a); })}});
   out.push_back({"undual", "A I", {VERSOR_FN((const Value& a) { return unary(UnaryOp::undual, a); })}});
   for (const char* name : {"rev", "reverse"})
@@ -100,9 +98,11 @@ void add_algebra_functions(std::vector<Function>& out) {
                  {VERSOR_FN((const Value& a) { return unary(UnaryOp::conjugate, a); })}});
   for (const char* name : {"inv", "inverse"})
     out.push_back({name, "A⁻¹ (also !A); an error when A is not invertible", {VERSOR_FN((const Value& a) { return inverse_of(a); })}});
-  out.push_back({"grade", "⟨A⟩_k, k = 0..5",
+  out.push_back({"grade", "⟨A⟩_k, k = 0..5 (0..3 in G3)",
                  {VERSOR_FN((const Value& a, double k) {
-                   if (k != std::floor(k) || k < 0 || k > 5) return fail("k must be a whole number from 0 to 5");
+                   const int n = dimension(a.algebra);
+                   if (k != std::floor(k) || k < 0 || k > n)
+                     return fail("k must be a whole number from 0 to " + std::to_string(n));
                    return ok(grade_part(a, 1u << static_cast<unsigned>(k)));
                  })}});
   out.push_back({"scalar", "⟨A⟩₀ as a number", {VERSOR_FN((const Value& a) { return a.get(0); })}});
@@ -146,17 +146,25 @@ void add_algebra_functions(std::vector<Function>& out) {
                  {VERSOR_FN((const Value& x, const Value& v) {
                    return keep_blades(sandwich_of(v, unary(UnaryOp::involute, x)), x.set);
                  })}});
-  out.push_back({"meet", "undual(A* ∧ B*): the intersection, in direct form", {VERSOR_FN((const Value& a, const Value& b) {
-                   Value r;
-                   std::string why;
-                   if (!meet_values(a, b, r, why)) return fail(why);
-                   return ok(r);
-                 })}});
+  out.push_back({"meet", "undual(A* ∧ B*): the intersection, in direct form (two lines or circles: inside their join); "
+                         "(A, B, J): inside the join J",
+                 {VERSOR_FN((const Value& a, const Value& b) {
+                    Value r;
+                    std::string why;
+                    if (!meet_values(a, b, r, why)) return fail(why);
+                    return ok(r);
+                  }),
+                  VERSOR_FN((const Value& a, const Value& b, const Value& join) {
+                    Value r;
+                    std::string why;
+                    if (!meet_in_join(a, b, join, r, why)) return fail(why);
+                    return ok(r);
+                  }, cga_only)}});
   out.push_back({"plunge", "S1 ∧ S2 (∧ S3): the round orthogonal to the dual spheres",
-                 {VERSOR_FN((const Value& a, const Value& b) { return product(BinaryOp::outer, a, b); }),
+                 {VERSOR_FN((const Value& a, const Value& b) { return product(BinaryOp::outer, a, b); }, cga_only),
                   VERSOR_FN((const Value& a, const Value& b, const Value& c) {
                     return product(BinaryOp::outer, product(BinaryOp::outer, a, b), c);
-                  })}});
+                  }, cga_only)}});
   out.push_back({"Op::project", "(A⌋B) B⁻¹: the part of A in B", {VERSOR_FN((const Value& a, const Value& b) {
                    const Checked bi = inverse_of(b);
                    if (!bi.error.empty()) return bi;
@@ -167,10 +175,57 @@ void add_algebra_functions(std::vector<Function>& out) {
                    if (!bi.error.empty()) return bi;
                    return ok(product(BinaryOp::geometric, product(BinaryOp::outer, a, b), bi.value));
                  })}});
-  out.push_back({"dual_euclidean", "A I₃⁻¹ (I₃ = e1∧e2∧e3)", {VERSOR_FN((const Value& a) {
-                   return product(BinaryOp::geometric, a, Value::blade(7, -1));
+  out.push_back({"Op::sign", "+1 when A and B have the same orientation (⟨A B⁻¹⟩₀ > 0), −1 opposite, 0 neither",
+                 {VERSOR_FN((const Value& a, const Value& b) {
+                   const Checked bi = inverse_of(b);
+                   if (!bi.error.empty()) return bi;
+                   const double s = product(BinaryOp::geometric, a, bi.value).get(0);
+                   return ok(Value::scalar(s > 0 ? 1.0 : (s < 0 ? -1.0 : 0.0)));
                  })}});
-  out.push_back({"undual_euclidean", "A I₃", {VERSOR_FN((const Value& a) { return product(BinaryOp::geometric, a, Value::blade(7)); })}});
+  // e1∧e2∧e3 is blade 7 in both algebras (in G3 these are dual and undual).
+  out.push_back({"dual_euclidean", "A I₃⁻¹ (I₃ = e1∧e2∧e3)", {VERSOR_FN((const Value& a) {
+                   return product(BinaryOp::geometric, a, Value::blade(7, -1, a.algebra));
+                 })}});
+  out.push_back({"undual_euclidean", "A I₃", {VERSOR_FN((const Value& a) {
+                   return product(BinaryOp::geometric, a, Value::blade(7, 1, a.algebra));
+                 })}});
+  // Op:: names of the operations above (the garden's Op re-exports them).
+  out.push_back({"Op::spin", "V X Ṽ in X's type (as spin)",
+                 {VERSOR_FN((const Value& x, const Value& v) { return keep_blades(sandwich_of(v, x), x.set); })}});
+  out.push_back({"Op::reflect", "V X̂ Ṽ in X's type (as reflect)", {VERSOR_FN((const Value& x, const Value& v) {
+                   return keep_blades(sandwich_of(v, unary(UnaryOp::involute, x)), x.set);
+                 })}});
+  out.push_back({"Op::dual", "as dual", {VERSOR_FN((const Value& a) { return unary(UnaryOp::dual, a); })}});
+  out.push_back({"Op::undual", "as undual", {VERSOR_FN((const Value& a) { return unary(UnaryOp::undual, a); })}});
+  out.push_back({"Op::dual_euclidean", "as dual_euclidean", {VERSOR_FN((const Value& a) {
+                   return product(BinaryOp::geometric, a, Value::blade(7, -1, a.algebra));
+                 })}});
+  out.push_back({"Op::undual_euclidean", "as undual_euclidean", {VERSOR_FN((const Value& a) {
+                   return product(BinaryOp::geometric, a, Value::blade(7, 1, a.algebra));
+                 })}});
+  // Interpolation of two values (Interp::linear); the sequence forms need lists, which the language lacks.
+  out.push_back({"Interp::linear", "(1 − t) a + t b", {VERSOR_FN((const Value& a, const Value& b, double t) {
+                   return add(scale(a, 1 - t), b, t);
+                 })}});
+  // The algebras: G3 is the Euclidean subalgebra of CGA (e1 e2 e3, same masks and squares).
+  out.push_back({"cga", "the value in CGA (a G3 value keeps its blades: e1 is e1)", {VERSOR_FN((const Value& a) {
+                   return a.in(AlgebraId::cga);
+                 })}});
+  out.push_back({"g3", "the value in G3: its blades must be G3's (1, e1, e2, e3 and their products); other blades "
+                       "must be 0 and are dropped",
+                 {VERSOR_FN((const Value& a) {
+                   if (a.algebra == AlgebraId::g3) return ok(a);
+                   Value r = Value::zero(a.set & G3::all_blades, AlgebraId::g3);
+                   for (int k = 0; k < a.size; ++k) {
+                     const Mask m = a.blade_at(k);
+                     const double x = a.c[static_cast<std::size_t>(k)];
+                     if (contains(r.set, m)) r.c[static_cast<std::size_t>(index_in(r.set, m))] = x;
+                     else if (x != 0)
+                       return fail("the value has a blade outside G3 (" + blade_name(m) +
+                                   "); G3's blades are 1, e1, e2, e3 and their products");
+                   }
+                   return ok(r);
+                 })}});
   // Numbers.
   out.push_back({"sqrt", "√x of a number ≥ 0", {VERSOR_FN((double x) {
                    if (x < 0) return fail("sqrt of a negative number");
@@ -209,14 +264,14 @@ void add_constructor_functions(std::vector<Function>& out) {
                     const double n = std::sqrt(x * x + y * y + z * z);
                     if (!(n > 0)) return fail("the axis is zero");
                     return ok(Value::from(Gen::rot(Vec(x / n, y / n, z / n), angle)));
-                  }),
+                  }, cga_only),
                   VERSOR_FN((const Biv& b) { return Gen::rot(b); })}});
   out.push_back({"mot", "motor exp(L) of a dual line (Gen::mot)", {VERSOR_FN((const Dll& l) { return Gen::mot(l); })}});
   out.push_back({"dil", "dilator by s about the origin (or the point c) (Gen::dil)",
                  {VERSOR_FN((double s) {
                     if (!(s > 0)) return fail("the scale must be positive");
                     return ok(Value::from(Gen::dil(s)));
-                  }),
+                  }, cga_only),
                   VERSOR_FN((const Pnt& c, double s) {
                     if (!(s > 0)) return fail("the scale must be positive");
                     return ok(Value::from(Gen::dil(c, s)));
@@ -226,18 +281,7 @@ void add_constructor_functions(std::vector<Function>& out) {
                   VERSOR_FN((const Vec& v) { return Gen::trv(v); })}});
   out.push_back({"bst", "boost exp(P) of a point pair (Gen::bst)", {VERSOR_FN((const Par& p) { return Gen::bst_checked(p); })}});
   // Every named type from all its coefficients, in the type's blade order (docs/algebra.md).
-  [&]<std::size_t... T>(std::index_sequence<T...>) {
-    (
-        [&] {
-          Overload o;
-          o.count = static_cast<std::uint8_t>(set_size(type_set(T)));
-          for (std::size_t i = 0; i < o.count; ++i) o.params[i] = param_number;
-          o.impl = &from_coefficients<static_cast<int>(T)>;
-          out.push_back({type_name(T), "the named type from all its coefficients", {o}});
-          if (type_long_name(T) != type_name(T)) out.push_back({type_long_name(T), "", {o}});
-        }(),
-        ...);
-  }(std::make_index_sequence<type_count>{});
+  add_named_constructors<AlgebraId::cga>(out);
 }
 
 }  // namespace versor::ga::runtime::binding

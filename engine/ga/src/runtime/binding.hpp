@@ -1,19 +1,25 @@
 // Binding typed C++ functions (the garden's, the engine's) as overloads of the language (private).
 //
 //     overload([](const cga::Cir& c) { return Round::center(c); })
-//         → params {Cir}, impl: converts the argument with Value::to<Cir set>, calls, converts back
+//         → params {Cir}, algebra CGA, impl: converts the argument with Value::to<Cir set>, calls, converts back
 //
-// Parameter types: double (a number), a named CGA type, or Value (any). Return types: a CGA multivector
-// type (named or not), double, Value, std::optional of those (empty: "has no finite result"), or
-// Checked (a value or a message).
+// Parameter types: double (a number), a named type of CGA or G3, or Value (any). Return types: a CGA or G3
+// multivector type (named or not), double, Value, std::optional of those (empty: "has no finite result"),
+// or Checked (a value or a message). The overload's algebra is its named parameters' (they must agree),
+// else its multivector result's, else every algebra; `overload(f, only)` sets it explicitly (for
+// constructors from numbers that return Checked or Value).
 #pragma once
 
+#include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
 
+#include "versor/ga/runtime/checked.hpp"
+#include "versor/ga/runtime/dispatch.hpp"
 #include "versor/ga/runtime/functions.hpp"
 #include "versor/ga/runtime/registry.hpp"
 
@@ -25,24 +31,62 @@ struct Checked {
   std::string error;  // empty: ok
 };
 
+inline Checked fail(std::string why) { return {Value{}, std::move(why)}; }
+inline Checked ok(const Value& v) { return {v, {}}; }
+
+// Empty when A Ã = 1 (a unit versor), else the reason.
+inline std::string unit_versor_problem(const Value& a) {
+  const Value n = product(BinaryOp::geometric, a, unary(UnaryOp::reverse, a));
+  const double s = n.get(0);
+  const double off = max_abs(grade_part(n, ~1u));
+  if (std::abs(s - 1) <= 1e-9 && off <= 1e-9) return {};
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.6g", s);
+  if (off > 1e-9) return "the log of a non-versor (A~A is not a scalar)";
+  return std::string("the log of a non-versor (A~A = ") + buf + "; log needs a unit versor, A~A = 1: normalise it first)";
+}
+
+// f(x) when x is a unit versor, else the reason.
+template <class X, class F>
+Checked log_of(const X& x, F&& f) {
+  const Value v = Value::from(x);
+  if (std::string why = unit_versor_problem(v); !why.empty()) return fail(why);
+  return ok(Value::from(f(x)));
+}
+
 template <class T>
 struct param;
 template <>
 struct param<double> {
   static constexpr std::int8_t code = param_number;
+  static constexpr std::uint8_t algebras = every_algebra;
   static double get(const Value& v) noexcept { return v.get(0); }
 };
 template <>
 struct param<Value> {
   static constexpr std::int8_t code = param_any;
+  static constexpr std::uint8_t algebras = every_algebra;
   static const Value& get(const Value& v) noexcept { return v; }
 };
-template <BladeSet S>
-struct param<MV<Algebra, S, double>> {
-  static constexpr std::int8_t code = static_cast<std::int8_t>(named_index_of(S));
+template <class A, BladeSet S>
+struct param<MV<A, S, double>> {
+  static constexpr std::int8_t code = static_cast<std::int8_t>(detail::named_index_in<A>(S));
+  static constexpr std::uint8_t algebras = algebra_bit(algebra_id_of<A>);
   static_assert(code >= 0, "versor: a bound parameter must be of a named type");
-  static MV<Algebra, S, double> get(const Value& v) noexcept { return v.template to<S>(); }
+  static MV<A, S, double> get(const Value& v) noexcept { return v.template to<S, A>(); }
 };
+
+// The algebras a result type ties an overload to (a multivector's algebra; else none).
+template <class R>
+struct result_algebras {
+  static constexpr std::uint8_t value = 0;
+};
+template <class A, BladeSet S>
+struct result_algebras<MV<A, S, double>> {
+  static constexpr std::uint8_t value = algebra_bit(algebra_id_of<A>);
+};
+template <class T>
+struct result_algebras<std::optional<T>> : result_algebras<T> {};
 
 inline bool deliver(double r, Value& out, std::string&) {
   out = Value::scalar(r);
@@ -60,8 +104,8 @@ inline bool deliver(const Checked& r, Value& out, std::string& why) {
   out = r.value;
   return true;
 }
-template <BladeSet S>
-bool deliver(const MV<Algebra, S, double>& r, Value& out, std::string&) {
+template <class A, BladeSet S>
+bool deliver(const MV<A, S, double>& r, Value& out, std::string&) {
   out = Value::from(r);
   return true;
 }
@@ -78,10 +122,12 @@ template <class F>
 struct signature;
 template <class R, class... A>
 struct signature<R (*)(A...)> {
+  using result = R;
   using args = std::tuple<std::remove_cvref_t<A>...>;
 };
 template <class R, class... A>
 struct signature<R (*)(A...) noexcept> {
+  using result = R;
   using args = std::tuple<std::remove_cvref_t<A>...>;
 };
 
@@ -94,21 +140,46 @@ bool call(const Value* v, Value& out, std::string& why) {
   }(std::make_index_sequence<std::tuple_size_v<Args>>{});
 }
 
+// `only`: the algebras the overload works in (0: deduced, see the header).
 template <class L>
-Overload overload(L) {
-  using Args = typename signature<decltype(+L{})>::args;
+Overload overload(L, std::uint8_t only = 0) {
+  using Sig = signature<decltype(+L{})>;
+  using Args = typename Sig::args;
   Overload o;
+  std::uint8_t typed = every_algebra;
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     ((o.params[I] = param<std::tuple_element_t<I, Args>>::code), ...);
+    ((typed &= param<std::tuple_element_t<I, Args>>::algebras), ...);
   }(std::make_index_sequence<std::tuple_size_v<Args>>{});
+  constexpr std::uint8_t from_result = result_algebras<std::remove_cvref_t<typename Sig::result>>::value;
   o.count = static_cast<std::uint8_t>(std::tuple_size_v<Args>);
+  o.algebras = only ? only : (typed != every_algebra ? typed : (from_result ? from_result : every_algebra));
   o.impl = &call<L>;
   return o;
+}
+
+inline constexpr std::uint8_t cga_only = algebra_bit(AlgebraId::cga);
+inline constexpr std::uint8_t g3_only = algebra_bit(AlgebraId::g3);
+
+// A G3 multivector as the CGA one with the same blades (G3 is the Euclidean subalgebra of CGA: e1 e2 e3
+// have the same masks and squares), and back (S must be a set of G3 blades).
+template <BladeSet S>
+[[nodiscard]] constexpr MV<CGA, S, double> to_cga(const MV<G3, S, double>& x) noexcept {
+  return MV<CGA, S, double>(x.c);
+}
+template <BladeSet S>
+[[nodiscard]] constexpr MV<G3, S, double> to_g3(const MV<CGA, S, double>& x) noexcept {
+  return MV<G3, S, double>(x.c);
 }
 
 // Registration of the function groups (functions.cpp collects them).
 void add_algebra_functions(std::vector<Function>& out);
 void add_constructor_functions(std::vector<Function>& out);
 void add_garden_functions(std::vector<Function>& out);
+void add_curved_functions(std::vector<Function>& out);
+void add_g3_functions(std::vector<Function>& out);
+// Every named type of algebra A by its short and long name, from all its coefficients (Pnt(1, 2, 3, 1, 7)).
+template <AlgebraId A>
+void add_named_constructors(std::vector<Function>& out);
 
 }  // namespace versor::ga::runtime::binding

@@ -7,6 +7,7 @@
 
 #include "versor/ga/runtime/dispatch.hpp"
 #include "versor/ga/runtime/registry.hpp"
+#include "versor/geo/meet.hpp"
 
 namespace versor::ga::runtime {
 
@@ -107,18 +108,64 @@ bool exp_series(const Value& a, Value& out, std::string& why) {
   return true;
 }
 
-bool meet_values(const Value& a, const Value& b, Value& out, std::string& why) {
-  const auto dual_form = [](const Value& x, int g) {
-    const bool dual_line = g == 2 && (x.set & ~cga_sets::Dll) == 0 && (x.set & ~cga_sets::Drv) != 0;
-    return (g == 1 || dual_line) ? x : unary(UnaryOp::dual, x);
-  };
-  const int ga = homogeneous_grade(a), gb = homogeneous_grade(b);
+namespace {
+// Dual-form CGA elements (the garden's is_dual_form): grade 1, and grade 2 with the blades of a dual line
+// that are not only directions.
+bool is_dual_form(const Value& x, int g) noexcept {
+  return g == 1 || (g == 2 && (x.set & ~cga_sets::Dll) == 0 && (x.set & ~cga_sets::Drv) != 0);
+}
+Value direct_form(const Value& x, int g) noexcept { return is_dual_form(x, g) ? unary(UnaryOp::undual, x) : x; }
+
+bool homogeneous_pair(const Value& a, const Value& b, int& ga, int& gb, std::string& why) {
+  ga = homogeneous_grade(a), gb = homogeneous_grade(b);
   if (ga < 0 || gb < 0) {
     why = "meet takes elements of one grade (a sphere, plane, circle, line, ...); got " +
-          set_name(ga < 0 ? a.set : b.set);
+          type_name_of(ga < 0 ? a : b);
     return false;
   }
-  out = unary(UnaryOp::undual, product(BinaryOp::outer, dual_form(a, ga), dual_form(b, gb)));
+  return true;
+}
+
+// (B ⌋ (s J̃)) ⌋ A, s = 1/⟨J J̃⟩₀ (0 when that is 0), of direct A, B, J.
+Value meet_inside(const Value& a, const Value& b, const Value& j) noexcept {
+  const Value jr = unary(UnaryOp::reverse, j);
+  const double jj = product(BinaryOp::geometric, j, jr).get(0);
+  const double s = jj != 0 ? 1 / jj : 0;
+  return product(BinaryOp::left_contraction, product(BinaryOp::left_contraction, b, scale(jr, s)), a);
+}
+}  // namespace
+
+bool meet_values(const Value& a, const Value& b, Value& out, std::string& why) {
+  int ga, gb;
+  if (!homogeneous_pair(a, b, ga, gb, why)) return false;
+  if (a.algebra == AlgebraId::g3 || b.algebra == AlgebraId::g3) {
+    out = unary(UnaryOp::undual, product(BinaryOp::outer, unary(UnaryOp::dual, a), unary(UnaryOp::dual, b)));
+    return true;
+  }
+  const bool dual_a = is_dual_form(a, ga), dual_b = is_dual_form(b, gb);
+  const int direct_a = dual_a ? 5 - ga : ga, direct_b = dual_b ? 5 - gb : gb;
+  if (direct_a == 3 && direct_b == 3) {
+    // Lines and circles meet only inside a common plane or sphere: the join A ∧ q, with q the garden's
+    // point of B off A (computed on the circles they widen to; a line is a circle of zero round weight).
+    const Value da = direct_form(a, ga), db = direct_form(b, gb);
+    const auto q = ::versor::geo::garden_detail::point_off(da.to<cga_sets::Cir>(), db.to<cga_sets::Cir>());
+    out = meet_inside(da, db, product(BinaryOp::outer, da, Value::from(q)));
+    return true;
+  }
+  out = unary(UnaryOp::undual, product(BinaryOp::outer, dual_a ? a : unary(UnaryOp::dual, a),
+                                       dual_b ? b : unary(UnaryOp::dual, b)));
+  return true;
+}
+
+bool meet_in_join(const Value& a, const Value& b, const Value& join, Value& out, std::string& why) {
+  int ga, gb;
+  if (!homogeneous_pair(a, b, ga, gb, why)) return false;
+  const int gj = homogeneous_grade(join);
+  if (gj < 0) {
+    why = "the join must be of one grade; got " + type_name_of(join);
+    return false;
+  }
+  out = meet_inside(direct_form(a, ga), direct_form(b, gb), direct_form(join, gj));
   return true;
 }
 

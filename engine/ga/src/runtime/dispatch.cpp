@@ -1,5 +1,5 @@
-// The dispatch table (rows from dispatch_<op>_<k>.cpp), the generic sparse product for unnamed operands,
-// and the linear operations of run-time values. See versor/ga/runtime/dispatch.hpp.
+// The dispatch tables (rows from dispatch_<op>_<k>.cpp and dispatch_g3.cpp), the generic sparse product
+// for unnamed operands, and the linear operations of run-time values. See versor/ga/runtime/dispatch.hpp.
 #include "versor/ga/runtime/dispatch.hpp"
 
 #include <array>
@@ -9,28 +9,51 @@
 #include "versor/ga/plan.hpp"
 
 namespace versor::ga::runtime {
+namespace detail {
+
+// rows[op * count + left]: the addresses of the explicitly instantiated rows (link-time constants).
+template <class A>
+constexpr auto make_rows() noexcept {
+  constexpr std::size_t n = A::named.size();
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array<const BinaryEntry*, binary_op_count * n>{
+        Row<A, static_cast<int>(I / n), static_cast<int>(I % n)>::entries.data()...};
+  }(std::make_index_sequence<binary_op_count * n>{});
+}
+constinit const std::array<const BinaryEntry*, binary_op_count * type_count> cga_rows = make_rows<CGA>();
+constinit const std::array<const BinaryEntry*, binary_op_count * g3_type_count> g3_rows = make_rows<G3>();
+
+}  // namespace detail
+
 namespace {
 
-using Row = std::array<BinaryEntry, type_count>;
-
-// rows[op * type_count + left]: the addresses of the explicitly instantiated rows (link-time constants).
-constinit const std::array<const Row*, binary_op_count * type_count> rows =
-    []<std::size_t... I>(std::index_sequence<I...>) {
-      return std::array<const Row*, binary_op_count * type_count>{
-          &detail::Row<static_cast<int>(I / type_count), static_cast<int>(I % type_count)>::entries...};
-    }(std::make_index_sequence<binary_op_count * type_count>{});
-
-// The product of every pair of CGA blades, per operation (the generic path's Cayley tables).
-template <Product P>
-constexpr std::array<BladeSum, max_blades * max_blades> blade_table = [] {
-  std::array<BladeSum, max_blades * max_blades> t{};
-  for (Mask a = 0; a < max_blades; ++a)
-    for (Mask b = 0; b < max_blades; ++b) t[a * max_blades + b] = blade_product<Algebra, P>(a, b);
+// The product of every pair of blades of algebra A, per operation (the generic path's Cayley tables).
+template <class A, Product P>
+constexpr std::array<BladeSum, A::blade_count * A::blade_count> blade_table = [] {
+  constexpr Mask n = static_cast<Mask>(A::blade_count);
+  std::array<BladeSum, A::blade_count * A::blade_count> t{};
+  for (Mask a = 0; a < n; ++a)
+    for (Mask b = 0; b < n; ++b) t[a * n + b] = blade_product<A, P>(a, b);
   return t;
 }();
-constexpr const std::array<BladeSum, max_blades * max_blades>* blade_tables[binary_op_count] = {
-    &blade_table<Product::geometric>, &blade_table<Product::outer>, &blade_table<Product::left_contraction>,
-    &blade_table<Product::commutator>};
+
+// The table of algebra a for op, and its number of blades (the row stride).
+struct CayleyTable {
+  const BladeSum* entries;
+  Mask stride;
+};
+template <class A>
+constexpr CayleyTable cayley(BinaryOp op) noexcept {
+  constexpr Mask n = static_cast<Mask>(A::blade_count);
+  switch (op) {
+    case BinaryOp::geometric: return {blade_table<A, Product::geometric>.data(), n};
+    case BinaryOp::outer: return {blade_table<A, Product::outer>.data(), n};
+    case BinaryOp::left_contraction: return {blade_table<A, Product::left_contraction>.data(), n};
+    case BinaryOp::commutator: return {blade_table<A, Product::commutator>.data(), n};
+  }
+  return {blade_table<A, Product::geometric>.data(), n};
+}
+CayleyTable cayley(AlgebraId a, BinaryOp op) noexcept { return a == AlgebraId::cga ? cayley<CGA>(op) : cayley<G3>(op); }
 
 // The blades of s in canonical order; returns their number.
 int masks_of(BladeSet s, std::array<Mask, max_blades>& out) noexcept {
@@ -40,10 +63,11 @@ int masks_of(BladeSet s, std::array<Mask, max_blades>& out) noexcept {
   return n;
 }
 
-// Fill out (set s) from a dense array indexed by mask.
-void from_dense(BladeSet s, const std::array<double, max_blades>& dense, Value& out) noexcept {
+// Fill out (set s of algebra a) from a dense array indexed by mask.
+void from_dense(AlgebraId a, BladeSet s, const std::array<double, max_blades>& dense, Value& out) noexcept {
+  out.algebra = a;
   out.set = s;
-  out.type = static_cast<std::int8_t>(named_index_of(s));
+  out.type = static_cast<std::int8_t>(named_index_of(a, s));
   out.size = static_cast<std::uint8_t>(std::popcount(s));
   std::size_t k = 0;
   for (Mask m : detail::canonical_masks)
@@ -52,19 +76,25 @@ void from_dense(BladeSet s, const std::array<double, max_blades>& dense, Value& 
 
 }  // namespace
 
+const BinaryEntry& binary_entry(AlgebraId a, BinaryOp op, int left, int right) noexcept {
+  const int o = static_cast<int>(op);
+  if (a == AlgebraId::cga) return detail::cga_rows[static_cast<std::size_t>(o * type_count + left)][right];
+  return detail::g3_rows[static_cast<std::size_t>(o * g3_type_count + left)][right];
+}
 const BinaryEntry& binary_entry(BinaryOp op, int left, int right) noexcept {
-  return (*rows[static_cast<std::size_t>(static_cast<int>(op) * type_count + left)])[static_cast<std::size_t>(right)];
+  return binary_entry(AlgebraId::cga, op, left, right);
 }
 
 void generic_product_into(BinaryOp op, const Value& a, const Value& b, Value& out) noexcept {
-  const auto& table = *blade_tables[static_cast<int>(op)];
+  const CayleyTable table = cayley(a.algebra, op);
   std::array<Mask, max_blades> ma, mb;
   const int na = masks_of(a.set, ma), nb = masks_of(b.set, mb);
   std::array<double, max_blades> dense{};
   BladeSet reached = 0;
   for (int i = 0; i < na; ++i)
     for (int j = 0; j < nb; ++j) {
-      const BladeSum& s = table[ma[static_cast<std::size_t>(i)] * max_blades + mb[static_cast<std::size_t>(j)]];
+      const BladeSum& s =
+          table.entries[ma[static_cast<std::size_t>(i)] * table.stride + mb[static_cast<std::size_t>(j)]];
       const double x = a.c[static_cast<std::size_t>(i)] * b.c[static_cast<std::size_t>(j)];
       for (int t = 0; t < s.count; ++t) {
         const auto& term = s.terms[static_cast<std::size_t>(t)];
@@ -72,16 +102,15 @@ void generic_product_into(BinaryOp op, const Value& a, const Value& b, Value& ou
         reached |= BladeSet{1} << term.blade;
       }
     }
-  from_dense(reached, dense, out);
+  from_dense(a.algebra, reached, dense, out);
 }
 
-void product_into(BinaryOp op, const Value& a, const Value& b, Value& out) noexcept {
-  if (a.type >= 0 && b.type >= 0) {
-    const BinaryEntry& e = binary_entry(op, a.type, b.type);
-    e.kernel(a.c.data(), b.c.data(), out.c.data());
-    out.set = e.result;
-    out.type = e.type;
-    out.size = e.size;
+void detail::product_fallback(BinaryOp op, const Value& a, const Value& b, Value& out) noexcept {
+  if (a.algebra != b.algebra) {
+    // A scalar is read in the other operand's algebra; anything else does not combine.
+    if (a.is_scalar()) return product_into(op, a.in(b.algebra), b, out);
+    if (b.is_scalar()) return product_into(op, a, b.in(a.algebra), out);
+    out = Value::zero(0, a.algebra);
     return;
   }
   generic_product_into(op, a, b, out);
@@ -93,22 +122,32 @@ Value product(BinaryOp op, const Value& a, const Value& b) noexcept {
   return out;
 }
 
-BladeSet result_set(BinaryOp op, BladeSet sa, BladeSet sb) noexcept {
-  const int la = named_index_of(sa), lb = named_index_of(sb);
-  if (la >= 0 && lb >= 0) return binary_entry(op, la, lb).result;
-  const auto& table = *blade_tables[static_cast<int>(op)];
+BladeSet result_set(AlgebraId alg, BinaryOp op, BladeSet sa, BladeSet sb) noexcept {
+  sa &= algebra_blades(alg);
+  sb &= algebra_blades(alg);
+  const int la = named_index_of(alg, sa), lb = named_index_of(alg, sb);
+  if (la >= 0 && lb >= 0) return binary_entry(alg, op, la, lb).result;
+  const CayleyTable table = cayley(alg, op);
   BladeSet reached = 0;
-  for (Mask x = 0; x < max_blades; ++x)
+  for (Mask x = 0; x < table.stride; ++x)
     if (contains(sa, x))
-      for (Mask y = 0; y < max_blades; ++y)
+      for (Mask y = 0; y < table.stride; ++y)
         if (contains(sb, y)) {
-          const BladeSum& s = table[x * max_blades + y];
+          const BladeSum& s = table.entries[x * table.stride + y];
           for (int t = 0; t < s.count; ++t) reached |= BladeSet{1} << s.terms[static_cast<std::size_t>(t)].blade;
         }
   return reached;
 }
+BladeSet result_set(BinaryOp op, BladeSet sa, BladeSet sb) noexcept {
+  return result_set(AlgebraId::cga, op, sa, sb);
+}
 
 Value add(const Value& a, const Value& b, double s) noexcept {
+  if (a.algebra != b.algebra) {
+    if (a.is_scalar()) return add(a.in(b.algebra), b, s);
+    if (b.is_scalar()) return add(a, b.in(a.algebra), s);
+    return Value::zero(0, a.algebra);
+  }
   if (a.set == b.set) {
     Value r = a;
     for (std::size_t k = 0; k < a.size; ++k) r.c[k] = a.c[k] + s * b.c[k];
@@ -124,7 +163,7 @@ Value add(const Value& a, const Value& b, double s) noexcept {
     if (contains(b.set, m)) dense[m] += s * b.c[k++];
   }
   Value r;
-  from_dense(a.set | b.set, dense, r);
+  from_dense(a.algebra, a.set | b.set, dense, r);
   return r;
 }
 
@@ -136,7 +175,7 @@ Value scale(const Value& a, double s) noexcept {
 
 Value grade_part(const Value& a, unsigned grades) noexcept {
   const BladeSet keep = select_grades(a.set, grades);
-  Value r = Value::zero(keep);
+  Value r = Value::zero(keep, a.algebra);
   for (std::size_t k = 0, n = 0; n < max_blades; ++n) {
     const Mask m = detail::canonical_masks[n];
     if (!contains(a.set, m)) continue;

@@ -34,8 +34,8 @@ std::string json_string(std::string_view s) {
   return out + "\"";
 }
 
-std::string to_text(const Value& v) {
-  std::string out = set_name(v.set);
+std::string to_text(const Value& v, AlgebraId context) {
+  std::string out = type_name_of(v, v.algebra != context);
   out += ": ";
   bool first = true;
   for (int k = 0; k < v.size; ++k) {
@@ -48,7 +48,7 @@ std::string to_text(const Value& v) {
     const Mask m = v.blade_at(k);
     if (m != 0) {
       out += ' ';
-      out += blade_name(m);
+      out += blade_name(v.algebra, m);
     }
     first = false;
   }
@@ -58,7 +58,7 @@ std::string to_text(const Value& v) {
 
 std::string to_json(const Value& v) {
   std::string out = "{\"type\": ";
-  out += v.type >= 0 ? json_string(type_name(v.type)) : std::string("null");
+  out += v.type >= 0 ? json_string(type_name(v.algebra, v.type)) : std::string("null");
   out += ", \"grades\": [";
   const unsigned g = grades_of(v.set);
   bool first = true;
@@ -74,12 +74,14 @@ std::string to_json(const Value& v) {
     const double x = v.c[static_cast<std::size_t>(k)];
     if (x == 0) continue;
     if (!first) out += ", ";
-    out += json_string(blade_name(v.blade_at(k)));
+    out += json_string(blade_name(v.algebra, v.blade_at(k)));
     out += ": ";
     out += json_number(x);
     first = false;
   }
-  return out + "}}";
+  out += "}, \"algebra\": ";
+  out += json_string(algebra_name(v.algebra));
+  return out + "}";
 }
 
 }  // namespace versor::ga::runtime

@@ -1,4 +1,4 @@
-// The finite-state-machine queries over the dispatch table's result sets (see versor/ga/runtime/fsm.hpp).
+// The finite-state-machine queries over the dispatch tables' result sets (see versor/ga/runtime/fsm.hpp).
 #include "versor/ga/runtime/fsm.hpp"
 
 #include "versor/ga/runtime/dispatch.hpp"
@@ -6,40 +6,44 @@
 
 namespace versor::ga::runtime {
 
-std::vector<std::string> producers(int type) {
+std::vector<std::string> producers(AlgebraId a, int type) {
   std::vector<std::string> out;
-  if (type < 0 || type >= type_count) return out;
-  const BladeSet want = type_set(type);
-  const int scalar = type_index("Sca");
+  const int n = type_count_of(a);
+  if (type < 0 || type >= n) return out;
+  const BladeSet want = type_set(a, type);
+  const int scalar = type_index(a, "Sca");
   constexpr BinaryOp ops[] = {BinaryOp::geometric, BinaryOp::outer, BinaryOp::left_contraction};
-  for (int l = 0; l < type_count; ++l) {
+  for (int l = 0; l < n; ++l) {
     if (l == scalar) continue;
-    for (int r = 0; r < type_count; ++r) {
+    for (int r = 0; r < n; ++r) {
       if (r == scalar) continue;
       for (BinaryOp op : ops)
-        if (binary_entry(op, l, r).result == want)
-          out.push_back(std::string(type_name(l)) + op_symbol(op) + std::string(type_name(r)));
+        if (binary_entry(a, op, l, r).result == want)
+          out.push_back(std::string(type_name(a, l)) + op_symbol(op) + std::string(type_name(a, r)));
     }
   }
   return out;
 }
+std::vector<std::string> producers(int type) { return producers(AlgebraId::cga, type); }
 
-std::vector<Production> products_from(const std::vector<int>& types) {
+std::vector<Production> products_from(AlgebraId a, const std::vector<int>& types) {
   std::vector<Production> out;
+  const int n = type_count_of(a);
   constexpr BinaryOp ops[] = {BinaryOp::geometric, BinaryOp::outer, BinaryOp::left_contraction, BinaryOp::commutator};
   for (int l : types) {
-    if (l < 0 || l >= type_count) continue;
+    if (l < 0 || l >= n) continue;
     for (int r : types) {
-      if (r < 0 || r >= type_count) continue;
+      if (r < 0 || r >= n) continue;
       for (BinaryOp op : ops) {
-        const BladeSet s = binary_entry(op, l, r).result;
-        if (s != 0) out.push_back({std::string(type_name(l)) + op_symbol(op) + std::string(type_name(r)), s});
+        const BladeSet s = binary_entry(a, op, l, r).result;
+        if (s != 0) out.push_back({std::string(type_name(a, l)) + op_symbol(op) + std::string(type_name(a, r)), s});
       }
     }
-    out.push_back({"dual(" + std::string(type_name(l)) + ")", unary_entry(UnaryOp::dual, l).result});
-    out.push_back({"undual(" + std::string(type_name(l)) + ")", unary_entry(UnaryOp::undual, l).result});
+    out.push_back({"dual(" + std::string(type_name(a, l)) + ")", unary_entry(a, UnaryOp::dual, l).result});
+    out.push_back({"undual(" + std::string(type_name(a, l)) + ")", unary_entry(a, UnaryOp::undual, l).result});
   }
   return out;
 }
+std::vector<Production> products_from(const std::vector<int>& types) { return products_from(AlgebraId::cga, types); }
 
 }  // namespace versor::ga::runtime

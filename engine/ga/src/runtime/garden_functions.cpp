@@ -1,6 +1,11 @@
-// The garden's functions (engine/geo) in the language, by namespace name: Gen::, Round::, Flat::, Tangent::.
-// The round and flat queries take the rounds Pnt (a dual sphere), Par, Cir, Sph and the flats Flp, Lin,
-// Pln, Dlp, Dll; the checked forms are used where the garden has them, so degenerate input is an error.
+// The garden's functions (engine/geo) in the language, by namespace name: Gen::, Round::, Flat::, Tangent::,
+// Op:: (axis_angle, matrix), Interp::twist. The round and flat queries take the rounds Pnt (a dual sphere),
+// Par, Cir, Sph and the flats Flp, Lin, Pln, Dlp, Dll; the checked forms are used where the garden has them,
+// so degenerate input is an error. A garden function with several results (Round::split, Op::axis_angle,
+// Op::matrix) takes an index k as its last argument and returns the k-th.
+#include <array>
+#include <cmath>
+#include <string>
 #include <versor/cga.hpp>
 
 #include "binding.hpp"
@@ -13,6 +18,8 @@ namespace Gen = ::versor::geo::Gen;
 namespace Round = ::versor::geo::Round;
 namespace Flat = ::versor::geo::Flat;
 namespace Tangent = ::versor::geo::Tangent;
+namespace Op = ::versor::geo::Op;
+namespace Interp = ::versor::geo::Interp;
 using cga::Biv;
 using cga::Bst;
 using cga::Cir;
@@ -53,6 +60,23 @@ using cga::Vec;
         VERSOR_FN((const Dll& x) { return F(x); })                \
   }
 
+// k as an index 0 .. n − 1, or false.
+bool index_of(double k, int n, int& out) {
+  if (k != std::floor(k) || k < 0 || k >= n) return false;
+  out = static_cast<int>(k);
+  return true;
+}
+Checked index_error(int n) {
+  return fail("k must be a whole number from 0 to " + std::to_string(n - 1));
+}
+
+// Entry k (0..15) of the column-major 4×4 matrix.
+Checked matrix_entry(const std::array<double, 16>& m, double k) {
+  int i;
+  if (!index_of(k, 16, i)) return index_error(16);
+  return ok(Value::scalar(m[static_cast<std::size_t>(i)]));
+}
+
 }  // namespace
 
 void add_garden_functions(std::vector<Function>& out) {
@@ -81,7 +105,15 @@ void add_garden_functions(std::vector<Function>& out) {
                   VERSOR_FN((const Rot& a, const Rot& b, double t) { return Gen::ratio(a, b, t); }),
                   VERSOR_FN((const Mot& a, const Mot& b, double t) { return Gen::ratio(a, b, t); }),
                   VERSOR_FN((const Dll& a, const Dll& b, double t) { return Gen::ratio(a, b, t); })}});
+  out.push_back({"Gen::ratio", "",
+                 {VERSOR_FN((const Rot& a, const Rot& b) { return Gen::ratio(a, b); }),
+                  VERSOR_FN((const Mot& a, const Mot& b) { return Gen::ratio(a, b); }),
+                  VERSOR_FN((const Dll& a, const Dll& b) { return Gen::ratio(a, b); })}});
   out.push_back({"Gen::translation", "the vector t of a translator", {VERSOR_FN((const Trs& t) { return Gen::translation(t); })}});
+  out.push_back({"Gen::plane_of", "the bivector a I₃ dual to a vector", {VERSOR_FN((const Vec& a) { return Gen::plane_of(a); })}});
+  out.push_back({"Gen::axis_of", "the axis vector −B I₃ of a bivector", {VERSOR_FN((const Biv& b) { return Gen::axis_of(b); })}});
+  out.push_back({"Gen::is_blade", "1 when the point pair is a 2-blade (P ∧ P = 0), else 0",
+                 {VERSOR_FN((const Par& p) { return Gen::is_blade(p) ? 1.0 : 0.0; })}});
 
   // Round.
   out.push_back({"Round::null", "up(x) = no + x + ½|x|² ni",
@@ -90,6 +122,8 @@ void add_garden_functions(std::vector<Function>& out) {
   out.push_back({"Round::dls", "dual sphere of centre c and radius r",
                  {VERSOR_FN((const Vec& c, double r) { return Round::dls(c, r); }),
                   VERSOR_FN((const Pnt& c, double r) { return Round::dls(c, r); })}});
+  out.push_back({"Round::dls_size", "dual sphere up(c) − ½ ρ² ni of centre c and signed squared radius ρ²",
+                 {VERSOR_FN((const Vec& c, double rho2) { return Round::dls_size(c, rho2); })}});
   out.push_back({"Round::dls_imaginary", "imaginary dual sphere up(c) + ½ r² ni",
                  {VERSOR_FN((const Vec& c, double r) { return Round::dls_imaginary(c, r); }),
                   VERSOR_FN((const Pnt& c, double r) { return Round::dls_imaginary(c, r); })}});
@@ -112,6 +146,15 @@ void add_garden_functions(std::vector<Function>& out) {
   out.push_back({"Round::direction", "−(ni⌋X)∧ni", VERSOR_ROUNDS(Round::direction)});
   out.push_back({"Round::carrier", "X∧ni: the flat containing the round", VERSOR_ROUNDS(Round::carrier)});
   out.push_back({"Round::surround", "the dual sphere with the round's centre and size", VERSOR_ROUNDS(Round::surround_checked)});
+  out.push_back({"Round::split", "point k (0 or 1) of a real point pair p∧q: p for k = 0, q for k = 1",
+                 {VERSOR_FN((const Par& pair, double k) {
+                   int i;
+                   if (!index_of(k, 2, i)) return index_error(2);
+                   const auto points = Round::split_checked(pair);
+                   if (!points)
+                     return fail("the pair is tangent, imaginary or at infinity: it has no two distinct finite points");
+                   return ok(Value::from(i == 0 ? points->first : points->second));
+                 })}});
 
   // Flat.
   out.push_back({"Flat::plane", "dual plane from a normal and distance, or a point and normal; direct plane p∧q∧r∧ni",
@@ -122,6 +165,7 @@ void add_garden_functions(std::vector<Function>& out) {
                  {VERSOR_FN((const Pnt& p, const Pnt& q) { return Flat::line(p, q); }),
                   VERSOR_FN((const Pnt& p, const Vec& d) { return Flat::line(p, d); })}});
   out.push_back({"Flat::flat_point", "p∧ni", {VERSOR_FN((const Pnt& p) { return Flat::flat_point(p); })}});
+  out.push_back({"Flat::carrier", "X∧ni: the flat containing a round (as Round::carrier)", VERSOR_ROUNDS(Flat::carrier)});
   out.push_back({"Flat::direction", "−(ni⌋F)", VERSOR_FLATS(Flat::direction)});
   out.push_back({"Flat::weight", "|direction|", VERSOR_FLATS(Flat::weight)});
   out.push_back({"Flat::location", "the point of the flat nearest to p",
@@ -139,6 +183,25 @@ void add_garden_functions(std::vector<Function>& out) {
                   VERSOR_FN((const Pnt& x, const Pnt& p) { return Tangent::at(x, p); })}});
   out.push_back({"Tangent::vector", "the tangent vector at p with direction v",
                  {VERSOR_FN((const Pnt& p, const Vec& v) { return Tangent::vector(p, v); })}});
+  out.push_back({"Tangent::direction", "−(ni⌋T)∧ni", VERSOR_ROUNDS(Tangent::direction)});
+  out.push_back({"Tangent::weight", "the magnitude of the direction", VERSOR_ROUNDS(Tangent::weight)});
+  out.push_back({"Tangent::location", "the point the tangent is at (its centre)", VERSOR_ROUNDS(Round::center_checked)});
+
+  // Op: the rotation of a rotor as numbers.
+  out.push_back({"Op::axis_angle", "R = exp(−θ/2 a I₃): k = 0 the angle θ ∈ [0, 2π), k = 1 the unit axis a",
+                 {VERSOR_FN((const Rot& r, double k) {
+                   int i;
+                   if (!index_of(k, 2, i)) return index_error(2);
+                   const auto aa = Op::axis_angle(r);
+                   return ok(i == 0 ? Value::scalar(aa.angle) : Value::from(aa.axis));
+                 })}});
+  out.push_back({"Op::matrix", "entry k (0..15) of the column-major 4×4 matrix of a rotor or unit motor",
+                 {VERSOR_FN((const Rot& r, double k) { return matrix_entry(Op::matrix(r), k); }),
+                  VERSOR_FN((const Mot& m, double k) { return matrix_entry(Op::matrix(m), k); })}});
+
+  // Interp of two motors (the sequence forms need lists, which the language lacks).
+  out.push_back({"Interp::twist", "exp((1 − t) log Ma + t log Mb)",
+                 {VERSOR_FN((const Mot& a, const Mot& b, double t) { return Interp::twist(a, b, t); })}});
 }
 
 }  // namespace versor::ga::runtime::binding

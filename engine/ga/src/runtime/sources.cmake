@@ -1,6 +1,7 @@
 # Sources of versor_runtime (engine/CMakeLists.txt). The dispatch_<op>_<k>.cpp files each instantiate a
-# few rows of the dispatch table (rows balanced by the number of blades of the left type, the cost of a
+# few rows of the CGA dispatch table (rows balanced by the number of blades of the left type, the cost of a
 # row): each about 4–8 s and 350 MB at -O3 alone (/usr/bin/time -v), 15–30 s under a loaded -j2 build.
+# dispatch_g3.cpp holds all of G3's table (4 × 5 × 5 small kernels, a few seconds).
 set(VERSOR_RUNTIME_DIR ${CMAKE_CURRENT_LIST_DIR})
 set(VERSOR_RUNTIME_SOURCES)
 foreach(k 1 2 3 4 5)
@@ -12,6 +13,7 @@ foreach(op outer left_contraction commutator)
   endforeach()
 endforeach()
 list(APPEND VERSOR_RUNTIME_SOURCES
+  ${VERSOR_RUNTIME_DIR}/dispatch_g3.cpp
   ${VERSOR_RUNTIME_DIR}/dispatch.cpp
   ${VERSOR_RUNTIME_DIR}/unary.cpp
   ${VERSOR_RUNTIME_DIR}/registry.cpp
@@ -24,6 +26,8 @@ list(APPEND VERSOR_RUNTIME_SOURCES
   ${VERSOR_RUNTIME_DIR}/functions.cpp
   ${VERSOR_RUNTIME_DIR}/algebra_functions.cpp
   ${VERSOR_RUNTIME_DIR}/garden_functions.cpp
+  ${VERSOR_RUNTIME_DIR}/curved_functions.cpp
+  ${VERSOR_RUNTIME_DIR}/g3_functions.cpp
   ${VERSOR_RUNTIME_DIR}/evaluator.cpp)
 
 # The kernels are short straight-line sums: 512-bit vectors only add shuffles and a slower clock there

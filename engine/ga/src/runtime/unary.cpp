@@ -1,10 +1,9 @@
-// The unary operations of run-time values: a table of the engine's compile-time reverse, involute,
-// conjugate, dual and undual per named type, and the generic forms for unnamed blade sets.
+// The unary operations of run-time values: per algebra, a table of the engine's compile-time reverse,
+// involute, conjugate, dual and undual per named type, and the generic forms for unnamed blade sets.
 //
 //     reverse (−1)^{k(k−1)/2}, involute (−1)^k, conjugate (−1)^{k(k+1)/2} on grade k;
-//     dual(A) = A I⁻¹ = −A I,  undual(A) = A I   (I = e1∧e2∧e3∧no∧ni, I² = −1)
+//     dual(A) = A I⁻¹ = −A I,  undual(A) = A I   (I the algebra's pseudoscalar, I² = −1 in CGA and G3)
 #include <array>
-#include <cstring>
 #include <utility>
 
 #include "versor/ga/dual.hpp"
@@ -15,8 +14,8 @@
 namespace versor::ga::runtime {
 namespace {
 
-template <int Op, BladeSet S>
-auto apply_unary(const MV<Algebra, S, double>& x) noexcept {
+template <int Op, class A, BladeSet S>
+auto apply_unary(const MV<A, S, double>& x) noexcept {
   if constexpr (Op == 0) return ~x;
   else if constexpr (Op == 1) return involute(x);
   else if constexpr (Op == 2) return conjugate(x);
@@ -24,27 +23,37 @@ auto apply_unary(const MV<Algebra, S, double>& x) noexcept {
   else return ga::undual(x);
 }
 
-template <int Op, BladeSet S>
-void unary_kernel(const double* a, double* out) noexcept {
-  MV<Algebra, S, double> x;
-  std::memcpy(x.c.data(), a, sizeof x.c);
-  const auto r = apply_unary<Op, S>(x);
-  std::memcpy(out, r.c.data(), sizeof r.c);
+template <int Op, class A, BladeSet S>
+void unary_kernel(const Value& a, Value& out) noexcept {
+  MV<A, S, double> x;
+  for (std::size_t k = 0; k < x.size; ++k) x.c[k] = a.c[k];
+  const auto r = apply_unary<Op>(x);
+  using R = std::remove_cvref_t<decltype(r)>;
+  for (std::size_t k = 0; k < R::size; ++k) out.c[k] = r.c[k];
+  out.set = R::blade_set;
+  out.type = static_cast<std::int8_t>(detail::named_index_in<A>(R::blade_set));
+  out.size = static_cast<std::uint8_t>(R::size);
+  out.algebra = algebra_id_of<A>;
 }
 
-template <int Op, int T>
+template <int Op, class A, int T>
 constexpr UnaryEntry make_unary() noexcept {
-  constexpr BladeSet S = type_set(T);
-  using R = decltype(apply_unary<Op, S>(MV<Algebra, S, double>{}));
-  return {&unary_kernel<Op, S>, R::blade_set, static_cast<std::int8_t>(named_index_of(R::blade_set)),
+  constexpr BladeSet S = A::named[T].set;
+  using R = decltype(apply_unary<Op>(MV<A, S, double>{}));
+  return {&unary_kernel<Op, A, S>, R::blade_set, static_cast<std::int8_t>(detail::named_index_in<A>(R::blade_set)),
           static_cast<std::uint8_t>(R::size)};
 }
 
-constinit const std::array<UnaryEntry, unary_op_count * type_count> unary_table =
-    []<std::size_t... I>(std::index_sequence<I...>) {
-      return std::array<UnaryEntry, unary_op_count * type_count>{
-          make_unary<static_cast<int>(I / type_count), static_cast<int>(I % type_count)>()...};
-    }(std::make_index_sequence<unary_op_count * type_count>{});
+template <class A>
+constexpr auto make_unary_table() noexcept {
+  constexpr std::size_t n = A::named.size();
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array<UnaryEntry, unary_op_count * n>{
+        make_unary<static_cast<int>(I / n), A, static_cast<int>(I % n)>()...};
+  }(std::make_index_sequence<unary_op_count * n>{});
+}
+constinit const std::array<UnaryEntry, unary_op_count * type_count> cga_unary = make_unary_table<CGA>();
+constinit const std::array<UnaryEntry, unary_op_count * g3_type_count> g3_unary = make_unary_table<G3>();
 
 int sign_of(UnaryOp op, int k) noexcept {
   switch (op) {
@@ -57,21 +66,20 @@ int sign_of(UnaryOp op, int k) noexcept {
 
 }  // namespace
 
-const UnaryEntry& unary_entry(UnaryOp op, int type) noexcept {
-  return unary_table[static_cast<std::size_t>(static_cast<int>(op) * type_count + type)];
+const UnaryEntry& unary_entry(AlgebraId a, UnaryOp op, int type) noexcept {
+  const int o = static_cast<int>(op);
+  if (a == AlgebraId::cga) return cga_unary[static_cast<std::size_t>(o * type_count + type)];
+  return g3_unary[static_cast<std::size_t>(o * g3_type_count + type)];
 }
+const UnaryEntry& unary_entry(UnaryOp op, int type) noexcept { return unary_entry(AlgebraId::cga, op, type); }
 
 void unary_into(UnaryOp op, const Value& a, Value& out) noexcept {
   if (a.type >= 0) {
-    const UnaryEntry& e = unary_entry(op, a.type);
-    e.kernel(a.c.data(), out.c.data());
-    out.set = e.result;
-    out.type = e.type;
-    out.size = e.size;
+    unary_entry(a.algebra, op, a.type).kernel(a, out);
     return;
   }
   if (op == UnaryOp::dual || op == UnaryOp::undual) {
-    const Value pss = Value::blade(Algebra::pseudoscalar_mask, op == UnaryOp::dual ? -1.0 : 1.0);
+    const Value pss = Value::blade(pseudoscalar_mask(a.algebra), op == UnaryOp::dual ? -1.0 : 1.0, a.algebra);
     generic_product_into(BinaryOp::geometric, a, pss, out);
     return;
   }

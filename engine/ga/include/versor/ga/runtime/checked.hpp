@@ -26,8 +26,13 @@ namespace versor::ga::runtime {
 [[nodiscard]] double max_abs(const Value& a) noexcept;
 // The grade of a value whose blades all have one grade, or -1.
 [[nodiscard]] int homogeneous_grade(const Value& a) noexcept;
-// The garden's meet (meet.hpp): undual(A* ∧ B*), with A* = A for dual-form types (grade 1; grade 2 with
-// the blades of a dual line, not only directions) and dual(A) otherwise. Fails on mixed grades.
+// The garden's meet (meet.hpp). CGA: undual(A* ∧ B*), with A* = A for dual-form types (grade 1; grade 2
+// with the blades of a dual line, not only directions) and dual(A) otherwise; two elements of direct
+// grade 3 (lines, circles) meet inside their join, as meet_in_join(A, B, A ∧ q) with q the garden's point
+// of B off A. G3: undual(dual(A) ∧ dual(B)) of the subspaces (all direct). Fails on mixed grades.
 [[nodiscard]] bool meet_values(const Value& a, const Value& b, Value& out, std::string& why);
+// The garden's meet(A, B, J) of CGA: (B ⌋ J⁻¹) ⌋ A with J⁻¹ = J̃ / ⟨J J̃⟩₀ (0 when ⟨J J̃⟩₀ = 0), A, B, J in
+// direct form (dual-form types undualled first).
+[[nodiscard]] bool meet_in_join(const Value& a, const Value& b, const Value& join, Value& out, std::string& why);
 
 }  // namespace versor::ga::runtime

@@ -1,6 +1,8 @@
-// The evaluator of the expression language: a session with variables that runs programs.
+// The evaluator of the expression language: a session with variables that runs programs, in an algebra
+// (CGA by default, or G3) that gives numbers and constants their algebra and picks the constructors.
 //
 //     number → Sca;   e1 e2 e3 no ni → the basis vectors;  E = no∧ni;  I = e1∧e2∧e3∧no∧ni;  I3; pi
+//     (G3: e1 e2 e3, I = I3 = e1∧e2∧e3, pi)
 //     a * b  geometric     a ^ b  outer     a <= b  left contraction     a % b  commutator
 //     a + b, a - b  sum over the union of blades      a / b = a b⁻¹ (an error when b is not invertible)
 //     -a  negate    ~a  reverse    !a  inverse (an error when not invertible)
@@ -8,22 +10,26 @@
 //     name = expr;  assigns a variable of the session; the value of a program is its last statement's
 //
 // Errors name what and where (error.hpp): unknown names suggest the nearest known one; a function
-// given types it does not take lists the ones it takes; non-finite results are errors, never NaN. The
-// session is unchanged by a program that fails. Warnings (C++ precedence of ^ and <=) are kept in
+// given types it does not take lists the ones it takes; values of two algebras do not mix ("cannot
+// combine a G3 value (Vec) and a CGA value (Pnt) with '*'": convert with cga(x) or g3(x); a scalar mixes
+// with either); non-finite results are errors, never NaN. The session is unchanged by a program that
+// fails. Warnings (C++ precedence of ^ and <=) are kept in
 // `warnings()`. Nodes are evaluated in order, without recursion, so no input overflows the stack.
 //
-//     Session s;
+//     Session s;                       // Session g(AlgebraId::g3) for G3
 //     Value v;
 //     Error e;
 //     if (!s.run("p = point(1, 0, 0); q = point(0, 1, 0); p ^ q", v, e)) std::cerr << format_error(src, e);
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "versor/ga/runtime/error.hpp"
+#include "versor/ga/runtime/functions.hpp"
 #include "versor/ga/runtime/parser.hpp"
 #include "versor/ga/runtime/value.hpp"
 
@@ -31,7 +37,10 @@ namespace versor::ga::runtime {
 
 class Session {
  public:
-  Session();
+  explicit Session(AlgebraId algebra = AlgebraId::cga);
+  // The algebra of numbers, constants and constructors from numbers (variables keep their own).
+  [[nodiscard]] AlgebraId algebra() const noexcept { return algebra_; }
+  void set_algebra(AlgebraId a) noexcept { algebra_ = a; }
   // Parses and evaluates source; the value of its last statement in `result`.
   [[nodiscard]] bool run(std::string_view source, Value& result, Error& error);
   [[nodiscard]] const std::vector<Error>& warnings() const noexcept { return program_.warnings; }
@@ -47,14 +56,16 @@ class Session {
   bool evaluate_statement(const Statement& st, int first, Value& result, Error& error);
   bool evaluate_node(int index, Error& error);
 
+  AlgebraId algebra_;
   Program program_;
   std::vector<Value> values_;  // per node
+  std::array<Value, max_params> args_;  // a call's arguments (kept: no Value is built per call)
   std::vector<std::pair<std::string, Value>> variables_;
   std::vector<std::pair<std::string, Value>> pending_;  // assignments of the running program
   std::string why_;
 };
 
-// The constants of the language by name: nullptr when unknown.
-[[nodiscard]] const Value* constant(std::string_view name) noexcept;
+// The constants of the language in algebra a (CGA by default) by name: nullptr when unknown.
+[[nodiscard]] const Value* constant(std::string_view name, AlgebraId a = AlgebraId::cga) noexcept;
 
 }  // namespace versor::ga::runtime

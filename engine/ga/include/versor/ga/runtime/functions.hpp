@@ -1,17 +1,23 @@
 // The functions of the expression language: each a name and a list of overloads, each overload a list
-// of parameter kinds and the implementation.
+// of parameter kinds, the algebras it works in, and the implementation.
 //
-//     parameter kinds: a named type (accepts a value whose blades are a subset of the type's: e1^e2 is a
-//                      Biv), a number (a scalar value), or any value
-//     resolution:      the first overload whose parameters all accept, preferring exact type matches
+//     parameter kinds: a named type of the overload's algebra (accepts a value of that algebra whose
+//                      blades are a subset of the type's: e1^e2 is a Biv), a number (a scalar value, of
+//                      any algebra), or any value
+//     algebras:        an overload with a named-type parameter (or a named-type result) belongs to that
+//                      type's algebra; the others (any, number) work in every algebra unless restricted
+//     resolution:      in the call's algebra — that of the non-scalar arguments, or the session's when all
+//                      are numbers — the first overload whose parameters all accept, preferring exact
+//                      type matches, then named-type parameters over `any`
 //
-// The garden (engine/geo) by namespace name — Gen::mot(L), Round::center(C), Flat::line(p, q), meet(a, b)
-// — the constructors (point, vec, biv, dls, dlp, dll, trs, rot, mot, dil, trv, bst and every named type
-// by name with all its coefficients, Pnt(1, 2, 3, 1, 7)), and exp, log, dual, undual, inv, rev, grade, ...
-// `versor eval --help-functions` and docs/expressions.md list them.
+// The garden (engine/geo) by namespace name — Gen::mot(L), Round::center(C), Flat::line(p, q),
+// Hyperbolic::distance(p, q), meet(a, b) — the constructors (point, vec, biv, dls, dlp, dll, trs, rot, mot,
+// dil, trv, bst and every named type of each algebra by name with all its coefficients, Pnt(1, 2, 3, 1, 7)),
+// the conversions cga(x) and g3(x), and exp, log, dual, undual, inv, rev, grade, ... docs/expressions.md
+// lists them.
 //
 //     const Function* f = find_function("Round::center");
-//     const Overload* o = f ? resolve(*f, args, n) : nullptr;   // nullptr: no overload takes these
+//     const Overload* o = f ? resolve(*f, args, n, AlgebraId::cga) : nullptr;   // nullptr: none takes these
 //     std::string why;  Value out;
 //     bool ok = o->impl(args, out, why);
 #pragma once
@@ -31,28 +37,49 @@ inline constexpr std::int8_t param_number = -2;  // a scalar value
 inline constexpr std::int8_t param_any = -3;     // any value
 inline constexpr std::size_t max_params = 12;  // Bst(…) takes 11 coefficients
 
+// Bit per algebra (1 << AlgebraId).
+[[nodiscard]] constexpr std::uint8_t algebra_bit(AlgebraId a) noexcept {
+  return static_cast<std::uint8_t>(1u << static_cast<unsigned>(a));
+}
+inline constexpr std::uint8_t every_algebra = (1u << algebra_count) - 1;
+
 // Fills out, or sets why and returns false.
 using FunctionImpl = bool (*)(const Value* args, Value& out, std::string& why);
 
 struct Overload {
   std::array<std::int8_t, max_params> params{};
   std::uint8_t count = 0;
+  std::uint8_t algebras = every_algebra;  // the algebras it works in; one when a parameter is a named type
   FunctionImpl impl = nullptr;
+
+  [[nodiscard]] constexpr bool works_in(AlgebraId a) const noexcept { return (algebras & algebra_bit(a)) != 0; }
+  // The algebra of its named types (the lowest of `algebras`).
+  [[nodiscard]] constexpr AlgebraId algebra() const noexcept {
+    return (algebras & algebra_bit(AlgebraId::cga)) ? AlgebraId::cga : AlgebraId::g3;
+  }
 };
 
 struct Function {
   std::string_view name;
   std::string_view summary;  // one line for the documentation
   std::vector<Overload> overloads;
+
+  // True when some overload works in algebra a.
+  [[nodiscard]] bool available_in(AlgebraId a) const noexcept;
 };
 
 // All functions, sorted by name.
 [[nodiscard]] const std::vector<Function>& functions();
 [[nodiscard]] const Function* find_function(std::string_view name) noexcept;
-// The overload that takes these arguments, or nullptr.
-[[nodiscard]] const Overload* resolve(const Function& f, const Value* args, std::size_t count) noexcept;
-// "(Pnt, number)" for an overload; "(Cir, Pnt)" for arguments.
-[[nodiscard]] std::string describe(const Overload& o);
-[[nodiscard]] std::string describe(const Value* args, std::size_t count);
+// The algebra a call works in: that of its non-scalar arguments, or `session` when all are numbers.
+// (The arguments must not mix algebras: see compatible() in value.hpp.)
+[[nodiscard]] AlgebraId call_algebra(const Value* args, std::size_t count, AlgebraId session) noexcept;
+// The overload that takes these arguments in `algebra` (call_algebra), or nullptr.
+[[nodiscard]] const Overload* resolve(const Function& f, const Value* args, std::size_t count,
+                                      AlgebraId algebra = AlgebraId::cga) noexcept;
+// "(Pnt, number)" for an overload; "(Cir, Pnt)" for arguments; with the algebra ("(CGA Pnt, number)")
+// when `qualified`.
+[[nodiscard]] std::string describe(const Overload& o, bool qualified = false);
+[[nodiscard]] std::string describe(const Value* args, std::size_t count, bool qualified = false);
 
 }  // namespace versor::ga::runtime
