@@ -1,5 +1,7 @@
 // The parser and evaluator over the corpus (tests/runtime/corpus, also the fuzzer's seeds): nothing
-// crashes; files named ok_* evaluate, err_* fail with a formatted message. Built with the normal compiler.
+// crashes; files named ok_* evaluate, err_* fail with a formatted message (g3_ok_*, g3_err_*: the same in a
+// G3 session); every file also runs in the other algebra, where it only must not crash. Built with the
+// normal compiler.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,23 +23,28 @@ TEST(Corpus, EveryInputEvaluatesOrFailsCleanly) {
     std::ostringstream text;
     text << in.rdbuf();
     const std::string src = text.str();
-    const std::string name = entry.path().filename().string();
-    Session s;
-    Value v;
-    Error e;
-    const bool ok = s.run(src, v, e);
-    if (ok) {
-      EXPECT_FALSE(to_json(v).empty());
-    } else {
-      const std::string msg = format_error(src, e);
-      EXPECT_EQ(msg.rfind("error: ", 0), 0u) << name;
-      EXPECT_FALSE(e.message.empty()) << name;
-    }
-    if (name.rfind("ok_", 0) == 0) {
-      EXPECT_TRUE(ok) << name << ": " << format_error(src, e);
-    }
-    if (name.rfind("err_", 0) == 0) {
-      EXPECT_FALSE(ok) << name;
+    const std::string file = entry.path().filename().string();
+    const bool g3 = file.rfind("g3_", 0) == 0;
+    const std::string name = g3 ? file.substr(3) : file;
+    for (AlgebraId algebra : {AlgebraId::cga, AlgebraId::g3}) {
+      Session s(algebra);
+      Value v;
+      Error e;
+      const bool ok = s.run(src, v, e);
+      if (ok) {
+        EXPECT_FALSE(to_json(v).empty());
+      } else {
+        const std::string msg = format_error(src, e);
+        EXPECT_EQ(msg.rfind("error: ", 0), 0u) << file;
+        EXPECT_FALSE(e.message.empty()) << file;
+      }
+      if ((algebra == AlgebraId::g3) != g3) continue;  // the other algebra: only no crash
+      if (name.rfind("ok_", 0) == 0) {
+        EXPECT_TRUE(ok) << file << ": " << format_error(src, e);
+      }
+      if (name.rfind("err_", 0) == 0) {
+        EXPECT_FALSE(ok) << file;
+      }
     }
     ++files;
   }

@@ -1,6 +1,7 @@
 // libFuzzer target: the expression language's parser and evaluator on arbitrary bytes. Nothing may
 // crash, hang, overflow the stack or read out of bounds; errors must format. Built only with clang
-// (target runtime_fuzz, `clang++-14 -fsanitize=fuzzer,address`); seeds: tests/runtime/corpus.
+// (target runtime_fuzz, `clang++-14 -fsanitize=fuzzer,address`); seeds: tests/runtime/corpus. Every
+// input runs in a CGA session and in a G3 session.
 //
 //     ./runtime_fuzz_parser -max_total_time=60 tests/runtime/corpus
 #include <cstddef>
@@ -13,11 +14,13 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace versor::ga::runtime;
   const std::string_view src(reinterpret_cast<const char*>(data), size);
-  Session s;
-  Value v;
-  Error e;
-  if (s.run(src, v, e)) (void)to_json(v);
-  else (void)format_error(src, e);
-  for (const Error& w : s.warnings()) (void)format_error(src, w, "warning");
+  for (AlgebraId algebra : {AlgebraId::cga, AlgebraId::g3}) {
+    Session s(algebra);
+    Value v;
+    Error e;
+    if (s.run(src, v, e)) (void)to_json(v);
+    else (void)format_error(src, e);
+    for (const Error& w : s.warnings()) (void)format_error(src, w, "warning");
+  }
   return 0;
 }

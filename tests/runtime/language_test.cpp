@@ -214,6 +214,14 @@ TEST(Language, AlgebraFunctions) {
   EXPECT_NEAR(one.get(0), 1, 1e-12);
   for (int k = 1; k < one.size; ++k) EXPECT_NEAR(one.c[static_cast<std::size_t>(k)], 0, 1e-12);
   EXPECT_TRUE(same_values(eval(s, "spin(p, trs(0, 0, 1))"), p.spin(cga::Gen::trs(cga::Vec(0, 0, 1)))));
+  // A bare blade (no named type) keeps its grades, not its one blade: e1 turned by π/3 about e3 is
+  // cos(π/3) e1 + sin(π/3) e2, a Vec. Reflected in the plane normal to e2 (V X̂ Ṽ), e1 stays, e2 flips.
+  const Value turned = eval(s, "spin(e1, rot(0, 0, 1, pi/3))");
+  EXPECT_EQ(turned.type, type_index("Vec"));
+  EXPECT_NEAR(turned.get(1), 0.5, 1e-12);
+  EXPECT_NEAR(turned.get(2), std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_NEAR(eval(s, "reflect(e1, e2)").get(1), 1, 1e-12);  // V X̂ Ṽ = e2 (−e1) e2 = e1
+  EXPECT_NEAR(eval(s, "reflect(e2, e2)").get(2), -1, 1e-12);  // e2 (−e2) e2 = −e2
 }
 
 TEST(Language, ThesisFigures) {

@@ -52,6 +52,15 @@ Value keep_blades(const Value& x, BladeSet s) {
   return r;
 }
 
+// Where X lands under a sandwich s = V X Ṽ: a named X keeps its type (as the compile-time Op::sp); an
+// unnamed one (a bare blade such as e1) keeps its grades, on every blade of them s reaches (R e1 R̃ has e2).
+Value moved(const Value& x, const Value& s) {
+  if (x.type >= 0) return keep_blades(s, x.set);
+  unsigned grades = 0;
+  for (int k = 0; k < x.size; ++k) grades |= 1u << grade(x.blade_at(k));
+  return grade_part(s, grades);
+}
+
 Checked number_result(double r, const char* what) {
   if (!std::isfinite(r)) return fail(std::string(what) + " has no finite result for this input");
   return ok(Value::scalar(r));
@@ -139,12 +148,12 @@ void add_algebra_functions(std::vector<Function>& out) {
                   VERSOR_FN((const Trv& r) { return log_of(r, [](const Trv& x) { return Gen::log(x); }); }),
                   VERSOR_FN((const Mot& r) { return log_of(r, [](const Mot& x) { return Gen::log(x); }); }),
                   VERSOR_FN((const Bst& r) { return log_of(r, [](const Bst& x) { return Gen::log(x); }); })}});
-  out.push_back({"spin", "V X Ṽ in X's type (Op::sp): X transformed by the unit versor V",
-                 {VERSOR_FN((const Value& x, const Value& v) { return keep_blades(sandwich_of(v, x), x.set); })}});
+  out.push_back({"spin", "V X Ṽ in X's type (Op::sp): X transformed by the unit versor V (an unnamed X: in X's grades)",
+                 {VERSOR_FN((const Value& x, const Value& v) { return moved(x, sandwich_of(v, x)); })}});
   out.push_back({"sandwich", "V X Ṽ, every blade it reaches", {VERSOR_FN((const Value& v, const Value& x) { return sandwich_of(v, x); })}});
   out.push_back({"reflect", "V X̂ Ṽ in X's type (Op::re): X reflected in the unit versor V",
                  {VERSOR_FN((const Value& x, const Value& v) {
-                   return keep_blades(sandwich_of(v, unary(UnaryOp::involute, x)), x.set);
+                   return moved(x, sandwich_of(v, unary(UnaryOp::involute, x)));
                  })}});
   out.push_back({"meet", "undual(A* ∧ B*): the intersection, in direct form (two lines or circles: inside their join); "
                          "(A, B, J): inside the join J",
@@ -191,9 +200,9 @@ void add_algebra_functions(std::vector<Function>& out) {
                  })}});
   // Op:: names of the operations above (the garden's Op re-exports them).
   out.push_back({"Op::spin", "V X Ṽ in X's type (as spin)",
-                 {VERSOR_FN((const Value& x, const Value& v) { return keep_blades(sandwich_of(v, x), x.set); })}});
+                 {VERSOR_FN((const Value& x, const Value& v) { return moved(x, sandwich_of(v, x)); })}});
   out.push_back({"Op::reflect", "V X̂ Ṽ in X's type (as reflect)", {VERSOR_FN((const Value& x, const Value& v) {
-                   return keep_blades(sandwich_of(v, unary(UnaryOp::involute, x)), x.set);
+                   return moved(x, sandwich_of(v, unary(UnaryOp::involute, x)));
                  })}});
   out.push_back({"Op::dual", "as dual", {VERSOR_FN((const Value& a) { return unary(UnaryOp::dual, a); })}});
   out.push_back({"Op::undual", "as undual", {VERSOR_FN((const Value& a) { return unary(UnaryOp::undual, a); })}});
