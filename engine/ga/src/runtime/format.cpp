@@ -1,6 +1,7 @@
 // Printing run-time values as text and as JSON (see versor/ga/runtime/format.hpp).
 #include "versor/ga/runtime/format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -37,10 +38,14 @@ std::string json_string(std::string_view s) {
 std::string to_text(const Value& v, AlgebraId context) {
   std::string out = type_name_of(v, v.algebra != context);
   out += ": ";
+  // Six significant digits: a coefficient under 1e-12 of the largest is rounding (cos π/2 = 6e-17), not
+  // shown; JSON keeps every coefficient exactly.
+  double largest = 0;
+  for (int k = 0; k < v.size; ++k) largest = std::max(largest, std::abs(v.c[static_cast<std::size_t>(k)]));
   bool first = true;
   for (int k = 0; k < v.size; ++k) {
     const double x = v.c[static_cast<std::size_t>(k)];
-    if (x == 0) continue;
+    if (x == 0 || std::abs(x) < 1e-12 * largest) continue;
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.6g", first ? x : std::abs(x));
     if (!first) out += x < 0 ? " - " : " + ";

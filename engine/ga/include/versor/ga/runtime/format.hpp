@@ -1,7 +1,8 @@
 // Printing run-time values: the readable form and the JSON object of `versor eval --json`.
 //
-//     text:  "Par: 0.5 e1^e2 - 1 e3^ni"   (type or blade set, then the non-zero terms; "0" when all are zero;
-//            the algebra first, "G3 Vec: 1 e1", when it is not `context`'s)
+//     text:  "Par: 0.5 e1^e2 - 1 e3^ni"   (type or blade set, then the non-zero terms with 6 significant
+//            digits, those under 1e-12 of the largest left out; "0" when all are zero; the algebra
+//            first, "G3 Vec: 1 e1", when it is not `context`'s)
 //     json:  {"type": "Par", "grades": [2], "coefficients": {"e1^e2": 0.5, "e3^ni": -1}, "algebra": "CGA"}
 //            type: the named type of the value's algebra or null; grades: those of the blade set,
 //            ascending; coefficients: blades in outer-product form of the basis (null basis in CGA),
