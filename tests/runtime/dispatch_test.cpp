@@ -10,25 +10,15 @@
 #include "versor/ga/runtime/dispatch.hpp"
 #include "versor/ga/runtime/registry.hpp"
 
+#include "support.hpp"
+
 namespace {
 using namespace versor::ga::runtime;
+using namespace versor::test;
 namespace ref = versor::ga::reference;
 namespace cga = versor::cga;
 using versor::ga::BladeSet;
 using versor::ga::Mask;
-
-Value random_value(BladeSet s, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Value v = Value::zero(s);
-  for (int k = 0; k < v.size; ++k) v.c[static_cast<std::size_t>(k)] = u(rng);
-  return v;
-}
-
-ref::Multivector to_reference(const Value& v) {
-  ref::Multivector m;
-  for (int k = 0; k < v.size; ++k) m.add(v.blade_at(k), v.c[static_cast<std::size_t>(k)]);
-  return m;
-}
 
 ref::Multivector reference_op(BinaryOp op, const ref::Multivector& a, const ref::Multivector& b) {
   static const ref::Metric metric = ref::Metric::conformal(3);

@@ -5,17 +5,11 @@
 
 #include "versor/ga/runtime/evaluator.hpp"
 
+#include "support.hpp"
+
 namespace {
 using namespace versor::ga::runtime;
-
-// Runs src, expects failure; returns the error.
-Error fails(const std::string& src) {
-  Session s;
-  Value v;
-  Error e;
-  EXPECT_FALSE(s.run(src, v, e)) << src;
-  return e;
-}
+using namespace versor::test;
 
 // The caret line of the formatted error: the column of '^' (0-based within the source line).
 std::size_t caret_column(const std::string& src, const Error& e) {

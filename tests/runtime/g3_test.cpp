@@ -18,8 +18,11 @@
 #include "versor/ga/runtime/fsm.hpp"
 #include "versor/ga/runtime/registry.hpp"
 
+#include "support.hpp"
+
 namespace {
 using namespace versor::ga::runtime;
+using namespace versor::test;
 namespace ref = versor::ga::reference;
 using versor::ga::BladeSet;
 using versor::ga::G3;
@@ -41,34 +44,6 @@ X random_mv(std::mt19937& rng) {
   X x;
   for (auto& c : x.c) c = u(rng);
   return x;
-}
-
-Value random_value(BladeSet s, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Value v = Value::zero(s, g3);
-  for (int k = 0; k < v.size; ++k) v.c[static_cast<std::size_t>(k)] = u(rng);
-  return v;
-}
-
-ref::Multivector to_reference(const Value& v) {
-  ref::Multivector m;
-  for (int k = 0; k < v.size; ++k) m.add(v.blade_at(k), v.c[static_cast<std::size_t>(k)]);
-  return m;
-}
-
-// The run-time value equals the compile-time one: same algebra, blade set, coefficients.
-template <class X>
-::testing::AssertionResult same(const Value& got, const X& want, double tol = 1e-14) {
-  const Value w = Value::from(want);
-  if (got.algebra != w.algebra) return ::testing::AssertionFailure() << "algebra " << algebra_name(got.algebra);
-  if (got.set != w.set)
-    return ::testing::AssertionFailure() << "set " << set_name(g3, got.set) << " != " << set_name(g3, w.set);
-  if (got.type != w.type) return ::testing::AssertionFailure() << "type " << int(got.type) << " != " << int(w.type);
-  for (int k = 0; k < w.size; ++k)
-    if (std::abs(got.c[static_cast<std::size_t>(k)] - w.c[static_cast<std::size_t>(k)]) > tol)
-      return ::testing::AssertionFailure() << "coefficient " << k << ": " << got.c[static_cast<std::size_t>(k)]
-                                           << " != " << w.c[static_cast<std::size_t>(k)];
-  return ::testing::AssertionSuccess();
 }
 
 TEST(G3Registry, NamedTypesOfG3) {
@@ -145,7 +120,7 @@ TEST(G3Dispatch, EveryNamedPairAndUnnamedSetsMatchTheReferenceModel) {
   for (BinaryOp op : {BinaryOp::geometric, BinaryOp::outer, BinaryOp::left_contraction, BinaryOp::commutator})
     for (BladeSet sa : sets)
       for (BladeSet sb : sets) {
-        const Value a = random_value(sa, rng), b = random_value(sb, rng);
+        const Value a = random_value(sa, rng, g3), b = random_value(sb, rng, g3);
         const Value c = product(op, a, b);
         EXPECT_EQ(c.algebra, g3);
         EXPECT_EQ(c.set, result_set(g3, op, sa, sb));
@@ -185,7 +160,7 @@ TEST(G3Dispatch, UnaryOperationsEqualTheCompileTimeOnes) {
   const Value d = unary(UnaryOp::dual, e1);
   EXPECT_EQ(d.set, set_of({6}));
   EXPECT_EQ(d.get(6), -1);
-  const Value odd = random_value(set_of({1, 2, 4, 7}), rng);
+  const Value odd = random_value(set_of({1, 2, 4, 7}), rng, g3);
   const Value r = unary(UnaryOp::reverse, odd);
   EXPECT_EQ(r.get(1), odd.get(1));
   EXPECT_EQ(r.get(7), -odd.get(7));
@@ -213,23 +188,7 @@ TEST(G3Dispatch, ValuesOfTwoAlgebrasDoNotMixButScalarsDo) {
 
 // ---- the language in G3 ----
 
-Value eval(Session& s, const std::string& src) {
-  Value v;
-  Error e;
-  EXPECT_TRUE(s.run(src, v, e)) << format_error(src, e);
-  return v;
-}
-Value eval_g3(const std::string& src) {
-  Session s(g3);
-  return eval(s, src);
-}
-Error fails(const std::string& src, AlgebraId a = g3) {
-  Session s(a);
-  Value v;
-  Error e;
-  EXPECT_FALSE(s.run(src, v, e)) << src;
-  return e;
-}
+Value eval_g3(const std::string& src) { return eval(src, g3); }
 
 TEST(G3Language, NumbersAndConstantsAreG3Values) {
   EXPECT_EQ(eval_g3("3").algebra, g3);
@@ -242,8 +201,8 @@ TEST(G3Language, NumbersAndConstantsAreG3Values) {
   EXPECT_EQ(v.get(3), 1);
   EXPECT_EQ(eval_g3("vec(1, 1, 0) * vec(1, -1, 0)").type, type_index(g3, "Rot"));
   EXPECT_EQ(eval_g3("(e1 + e2) * (e1 - e2)").type, -1);  // {1, e12}: structural, as at compile time
-  EXPECT_EQ(fails("no").message, "'no' is a constant of CGA; the session's algebra is G3");
-  EXPECT_EQ(fails("E").message, "'E' is a constant of CGA; the session's algebra is G3");
+  EXPECT_EQ(fails("no", g3).message, "'no' is a constant of CGA; the session's algebra is G3");
+  EXPECT_EQ(fails("E", g3).message, "'E' is a constant of CGA; the session's algebra is G3");
 }
 
 TEST(G3Language, ConstructorsAndOperatorsMatchTheCompileTimeG3) {
@@ -270,7 +229,7 @@ TEST(G3Language, ConstructorsAndOperatorsMatchTheCompileTimeG3) {
   const Value inv = eval(s, "!a");
   EXPECT_TRUE(same(inv, a / 14.0));
   EXPECT_TRUE(same(eval(s, "(a * b) / (a * b) + 0 * (e1 ^ e2)"), Rot(1, 0, 0, 0), 1e-14));
-  EXPECT_NE(fails("grade(e1, 4)").message.find("from 0 to 3"), std::string::npos);
+  EXPECT_NE(fails("grade(e1, 4)", g3).message.find("from 0 to 3"), std::string::npos);
 }
 
 TEST(G3Language, RotorsAgainstTheCompileTimeSandwich) {
@@ -296,18 +255,18 @@ TEST(G3Language, RotorsAgainstTheCompileTimeSandwich) {
   EXPECT_NEAR(eval(s, "Op::axis_angle(R, 0)").get(0), std::acos(-1.0) / 2, 1e-15);
   EXPECT_TRUE(same(eval(s, "Op::axis_angle(R, 1)"), Vec(0, 0, 1), 1e-15));
   EXPECT_NEAR(eval(s, "Op::matrix(R, 1)").get(0), 1, 1e-15);  // column 0 = image of e1 = e2
-  EXPECT_NE(fails("log(2 * rot(0, 0, 1, 1))").message.find("the log of a non-versor"), std::string::npos);
+  EXPECT_NE(fails("log(2 * rot(0, 0, 1, 1))", g3).message.find("the log of a non-versor"), std::string::npos);
   // meet of two planes through the origin (bivectors): their common line, a vector.
   const Value m = eval(s, "meet(biv(1, 0, 0), biv(0, 0, 1))");
   EXPECT_TRUE(same(m, versor::ga::undual(versor::ga::dual(Biv(1, 0, 0)) ^ versor::ga::dual(Biv(0, 0, 1)))));
 }
 
 TEST(G3Language, CgaFunctionsAndConstantsSayTheirAlgebra) {
-  EXPECT_EQ(fails("point(1, 2, 3)").message, "'point' is a function of CGA; the session's algebra is G3");
-  EXPECT_EQ(fails("Round::center(vec(1, 2, 3))").message,
+  EXPECT_EQ(fails("point(1, 2, 3)", g3).message, "'point' is a function of CGA; the session's algebra is G3");
+  EXPECT_EQ(fails("Round::center(vec(1, 2, 3))", g3).message,
             "'Round::center' is a function of CGA values: it takes (Pnt), (Par), (Cir) or (Sph); given (G3 Vec); "
             "convert with cga(x)");
-  EXPECT_EQ(fails("Gen::log(vec(1, 2, 3))").message, "'Gen::log' takes (Rot); given (Vec)");
+  EXPECT_EQ(fails("Gen::log(vec(1, 2, 3))", g3).message, "'Gen::log' takes (Rot); given (Vec)");
   // The algebra of the arguments decides, also in a CGA session.
   EXPECT_EQ(fails("Round::center(g3(e1))", AlgebraId::cga).message,
             "'Round::center' is a function of CGA values: it takes (Pnt), (Par), (Cir) or (Sph); given (G3 {e1}); "
@@ -317,7 +276,7 @@ TEST(G3Language, CgaFunctionsAndConstantsSayTheirAlgebra) {
 TEST(G3Language, MixingTheAlgebrasIsAnError) {
   {
     const std::string src = "v = vec(1, 2, 3); v * cga(e2)";
-    const Error e = fails(src);
+    const Error e = fails(src, g3);
     EXPECT_EQ(e.message,
               "cannot combine a G3 value (Vec) and a CGA value ({e2}) with '*': convert one with cga(x) or g3(x)");
     EXPECT_EQ(e.offset, 20u);  // the operator

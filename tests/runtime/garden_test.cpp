@@ -11,40 +11,12 @@
 #include "versor/ga/runtime/functions.hpp"
 #include "versor/ga/runtime/registry.hpp"
 
+#include "support.hpp"
+
 namespace {
 using namespace versor::ga::runtime;
+using namespace versor::test;
 namespace cga = versor::cga;
-
-Value eval(Session& s, const std::string& src) {
-  Value v;
-  Error e;
-  EXPECT_TRUE(s.run(src, v, e)) << format_error(src, e);
-  return v;
-}
-Error fails(const std::string& src) {
-  Session s;
-  Value v;
-  Error e;
-  EXPECT_FALSE(s.run(src, v, e)) << src;
-  return e;
-}
-
-// Same blade set and coefficients as the compile-time value.
-template <class X>
-::testing::AssertionResult same(const Value& got, const X& want, double tol = 1e-12) {
-  const Value w = Value::from(want);
-  if (got.set != w.set) return ::testing::AssertionFailure() << "set " << set_name(got.set) << " != " << set_name(w.set);
-  for (int k = 0; k < w.size; ++k)
-    if (std::abs(got.c[static_cast<std::size_t>(k)] - w.c[static_cast<std::size_t>(k)]) > tol)
-      return ::testing::AssertionFailure() << "coefficient " << k << ": " << got.c[static_cast<std::size_t>(k)]
-                                           << " != " << w.c[static_cast<std::size_t>(k)];
-  return ::testing::AssertionSuccess();
-}
-::testing::AssertionResult number(const Value& got, double want, double tol = 1e-12) {
-  if (got.set != 1) return ::testing::AssertionFailure() << "not a number: " << set_name(got.set);
-  if (std::abs(got.get(0) - want) > tol) return ::testing::AssertionFailure() << got.get(0) << " != " << want;
-  return ::testing::AssertionSuccess();
-}
 
 class Garden : public ::testing::Test {
  protected:

@@ -14,8 +14,11 @@
 #include "versor/ga/runtime/fsm.hpp"
 #include "versor/ga/runtime/registry.hpp"
 
+#include "support.hpp"
+
 namespace {
 using namespace versor::ga::runtime;
+using namespace versor::test;
 
 // A JSON value: null, number, string, array or object (objects keep their key order).
 struct Json {
@@ -109,14 +112,6 @@ Json parse_json(const std::string& s) {
   Json j;
   EXPECT_TRUE(Reader(s).document(j)) << s;
   return j;
-}
-
-Value eval(const std::string& src) {
-  Session s;
-  Value v;
-  Error e;
-  EXPECT_TRUE(s.run(src, v, e)) << format_error(src, e);
-  return v;
 }
 
 TEST(Json, ExactFormatOfAPoint) {

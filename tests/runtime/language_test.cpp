@@ -9,43 +9,12 @@
 #include "versor/ga/runtime/evaluator.hpp"
 #include "versor/ga/runtime/registry.hpp"
 
+#include "support.hpp"
+
 namespace {
 using namespace versor::ga::runtime;
+using namespace versor::test;
 namespace cga = versor::cga;
-
-Value eval(Session& s, const std::string& src) {
-  Value v;
-  Error e;
-  const bool ok = s.run(src, v, e);
-  EXPECT_TRUE(ok) << format_error(src, e);
-  return v;
-}
-Value eval(const std::string& src) {
-  Session s;
-  return eval(s, src);
-}
-
-template <class X>
-::testing::AssertionResult same(const Value& got, const X& want, double tol = 1e-12) {
-  const Value w = Value::from(want);
-  if (got.set != w.set) return ::testing::AssertionFailure() << "set " << set_name(got.set) << " != " << set_name(w.set);
-  for (int k = 0; k < w.size; ++k)
-    if (std::abs(got.c[static_cast<std::size_t>(k)] - w.c[static_cast<std::size_t>(k)]) > tol)
-      return ::testing::AssertionFailure() << "coefficient " << k << ": " << got.c[static_cast<std::size_t>(k)]
-                                           << " != " << w.c[static_cast<std::size_t>(k)];
-  return ::testing::AssertionSuccess();
-}
-
-// Same values on the union of blades (the run-time result may drop blades the compile-time type keeps
-// structurally, e.g. the inverse of a dual sphere is a Pnt here).
-template <class X>
-::testing::AssertionResult same_values(const Value& got, const X& want, double tol = 1e-12) {
-  const Value w = Value::from(want);
-  for (versor::ga::Mask m = 0; m < 32; ++m)
-    if (std::abs(got.get(m) - w.get(m)) > tol)
-      return ::testing::AssertionFailure() << "blade " << blade_name(m) << ": " << got.get(m) << " != " << w.get(m);
-  return ::testing::AssertionSuccess();
-}
 
 TEST(Language, Numbers) {
   EXPECT_EQ(eval("1.5").get(0), 1.5);
