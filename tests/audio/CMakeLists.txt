@@ -14,11 +14,11 @@ target_link_libraries(audio_tests PRIVATE versor::audio GTest::gtest_main PkgCon
 target_compile_definitions(audio_tests PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(audio_tests DISCOVERY_TIMEOUT 60)
 
-# The live path against jackd's dummy back-end (started by the script; 10 s of 256 HOA-3 voices).
+# The live path against jackd's dummy back-end (started by the script; 60 s of 256 HOA-3 voices, as the issue).
 add_executable(audio_live live_main.cpp alloc_hook.cpp)
 target_link_libraries(audio_live PRIVATE versor::audio)
-add_test(NAME audio.live_jack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_jack.sh $<TARGET_FILE:audio_live> 10)
-set_tests_properties(audio.live_jack PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+add_test(NAME audio.live_jack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_jack.sh $<TARGET_FILE:audio_live> 60)
+set_tests_properties(audio.live_jack PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Every public header compiles on its own: one translation unit per header.
 file(GLOB audio_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/audio/include/versor/audio/*.hpp)
