@@ -357,10 +357,19 @@ class Chain {
     keep(residual);
   }
 
+  // The state a descent hands from Levenberg–Marquardt to BFGS: the end's offset r from the target and
+  // its length, J Jᵀ (symmetric: 00 01 02 11 12 22), the damping λ and the scale of J Jᵀ.
+  struct Descent {
+    Vec r;
+    T rn = T(0);
+    T jj[6] = {};
+    T lambda = T(-1), scale = T(0);
+  };
+
   // One local descent from the joints' current rotors (see the header): Levenberg–Marquardt while it
   // makes progress, then BFGS; keeps the best pose.
   void descend(const Vec& target, T tolerance, int max_iterations, int& used) noexcept {
-    const std::size_t n = size(), m = 3 * n;
+    const std::size_t n = size();
     for (std::size_t i = 0; i < n; ++i) {
       cur_[i] = joints_[i].rot();
       if (limited(i)) {
@@ -371,13 +380,27 @@ class Chain {
       }
     }
     apply_current();
-    Vec r = p_[n] - target;
-    T rn = detail::length(r);
-    keep(rn);
-    // --- Levenberg–Marquardt: δx = −Jᵀ (J Jᵀ + λ I)⁻¹ r
-    T lambda = T(-1), scale = T(0);
+    Descent d;
+    d.r = p_[n] - target;
+    d.rn = detail::length(d.r);
+    keep(d.rn);
+    if (levenberg_marquardt(target, tolerance, max_iterations, used, d)) bfgs(target, tolerance, max_iterations, used, d);
+  }
+
+  // Levenberg–Marquardt, δx = −Jᵀ (J Jᵀ + λ I)⁻¹ r, until the tolerance, the iteration budget, no
+  // accepted step, or 4 steps of under 0.1 % progress; true when BFGS should take over.
+  VERSOR_INLINE bool levenberg_marquardt(const Vec& target, T tolerance, int max_iterations, int& used, Descent& d) noexcept {
+    const std::size_t m = 3 * size();
+    // locals, not d's fields: stores into the scratch arrays could alias them and force reloads
+    Vec r = d.r;
+    T rn = d.rn, lambda = d.lambda, scale = d.scale;
+    T jj[6] = {};
+    const auto hand_over = [&](bool more) {
+      d.r = r, d.rn = rn, d.lambda = lambda, d.scale = scale;
+      for (int k = 0; k < 6; ++k) d.jj[k] = jj[k];
+      return more;
+    };
     int slow = 0;
-    T jj[6] = {};  // J Jᵀ, symmetric: 00 01 02 11 12 22
     while (rn > tolerance && used < max_iterations) {
       jacobian();
       for (T& v : jj) v = T(0);
@@ -387,7 +410,7 @@ class Chain {
         jj[3] += j[1] * j[1], jj[4] += j[1] * j[2], jj[5] += j[2] * j[2];
       }
       scale = (jj[0] + jj[3] + jj[5]) / T(3);
-      if (!(scale > T(0))) return;  // the end cannot move
+      if (!(scale > T(0))) return hand_over(false);  // the end cannot move
       if (lambda < T(0)) lambda = T(1e-3) * scale;
       bool accepted = false;
       while (used < max_iterations && lambda < T(1e12) * scale) {
@@ -408,10 +431,19 @@ class Chain {
       }
       if (!accepted || slow >= 4) break;
     }
-    if (rn <= tolerance || used >= max_iterations) return;
-    // --- BFGS on f = ½|r|², gradient g = Jᵀ r, from H = (Jᵀ J + λ I)⁻¹ (Woodbury: (I − Jᵀ(J Jᵀ + λ I)⁻¹ J)/λ)
+    return hand_over(rn > tolerance && used < max_iterations);
+  }
+
+  // BFGS on f = ½|r|², gradient g = Jᵀ r, from H = (Jᵀ J + λ I)⁻¹ (Woodbury: (I − Jᵀ(J Jᵀ + λ I)⁻¹ J)/λ),
+  // with an Armijo line search, until f stops falling.
+  VERSOR_INLINE void bfgs(const Vec& target, T tolerance, int max_iterations, int& used, const Descent& d) noexcept {
+    const std::size_t m = 3 * size();
+    Vec r = d.r;  // locals, as in levenberg_marquardt
+    T rn = d.rn;
+    T jj[6];
+    for (int k = 0; k < 6; ++k) jj[k] = d.jj[k];
+    const T lambda = std::min(std::max(d.lambda, T(1e-6) * d.scale), d.scale);
     jacobian();
-    lambda = std::min(std::max(lambda, T(1e-6) * scale), scale);
     for (std::size_t c = 0; c < m; ++c) g_[c] = detail::dot(jac_[c], r);
     for (std::size_t b = 0; b < m; ++b) {
       const Vec mj = solve3(jj, lambda, jac_[b]);
