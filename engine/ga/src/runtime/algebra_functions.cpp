@@ -7,32 +7,12 @@
 #include <versor/cga.hpp>
 
 #include "binding.hpp"
+#include "cga_names.hpp"
 #include "versor/ga/runtime/checked.hpp"
 #include "versor/ga/runtime/dispatch.hpp"
 
 namespace versor::ga::runtime::binding {
 namespace {
-
-namespace cga = ::versor::cga;
-namespace Gen = ::versor::geo::Gen;
-namespace Round = ::versor::geo::Round;
-namespace Flat = ::versor::geo::Flat;
-using cga::Biv;
-using cga::Bst;
-using cga::Dil;
-using cga::Dll;
-using cga::Drv;
-using cga::Mnk;
-using cga::Mot;
-using cga::Par;
-using cga::Pnt;
-using cga::Rot;
-using cga::Tnv;
-using cga::Trs;
-using cga::Trv;
-using cga::Vec;
-
-#define VERSOR_FN(...) overload([] __VA_ARGS__)
 
 Checked inverse_of(const Value& a) {
   Value out;

@@ -182,4 +182,15 @@ void add_g3_functions(std::vector<Function>& out);
 template <AlgebraId A>
 void add_named_constructors(std::vector<Function>& out);
 
+// An overload from a captureless lambda's parameters and body: VERSOR_FN((const Pnt& p) { return p; }).
+#define VERSOR_FN(...) overload([] __VA_ARGS__)
+
+// k as an index 0 .. n − 1 (a function's choice among several results), or false.
+inline bool index_of(double k, int n, int& out) {
+  if (k != std::floor(k) || k < 0 || k >= n) return false;
+  out = static_cast<int>(k);
+  return true;
+}
+inline Checked index_error(int n) { return fail("k must be a whole number from 0 to " + std::to_string(n - 1)); }
+
 }  // namespace versor::ga::runtime::binding

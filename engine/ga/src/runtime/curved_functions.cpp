@@ -12,19 +12,9 @@
 #include <versor/cga.hpp>
 
 #include "binding.hpp"
+#include "cga_names.hpp"
 
 namespace versor::ga::runtime::binding {
-namespace {
-
-namespace cga = ::versor::cga;
-namespace Hyperbolic = ::versor::geo::Hyperbolic;
-namespace Spherical = ::versor::geo::Spherical;
-using cga::Pnt;
-using cga::Vec;
-
-#define VERSOR_FN(...) overload([] __VA_ARGS__)
-
-}  // namespace
 
 void add_curved_functions(std::vector<Function>& out) {
   out.push_back({"Hyperbolic::absolute", "e+ = no − ½ni: the dual unit sphere, the boundary of the Poincaré ball",

@@ -25,15 +25,6 @@ using Biv = G<G3::named[2].set>;
 using Rot = G<G3::named[4].set>;
 static_assert(G3::named[1].name == "Vec" && G3::named[2].name == "Biv" && G3::named[4].name == "Rot");
 
-#define VERSOR_FN(...) overload([] __VA_ARGS__)
-
-bool index_of(double k, int n, int& out) {
-  if (k != std::floor(k) || k < 0 || k >= n) return false;
-  out = static_cast<int>(k);
-  return true;
-}
-Checked index_error(int n) { return fail("k must be a whole number from 0 to " + std::to_string(n - 1)); }
-
 }  // namespace
 
 void add_g3_functions(std::vector<Function>& out) {

@@ -9,39 +9,10 @@
 #include <versor/cga.hpp>
 
 #include "binding.hpp"
+#include "cga_names.hpp"
 
 namespace versor::ga::runtime::binding {
 namespace {
-
-namespace cga = ::versor::cga;
-namespace Gen = ::versor::geo::Gen;
-namespace Round = ::versor::geo::Round;
-namespace Flat = ::versor::geo::Flat;
-namespace Tangent = ::versor::geo::Tangent;
-namespace Op = ::versor::geo::Op;
-namespace Interp = ::versor::geo::Interp;
-using cga::Biv;
-using cga::Bst;
-using cga::Cir;
-using cga::Dil;
-using cga::Dll;
-using cga::Dlp;
-using cga::Drv;
-using cga::Flp;
-using cga::Lin;
-using cga::Mnk;
-using cga::Mot;
-using cga::Par;
-using cga::Pln;
-using cga::Pnt;
-using cga::Rot;
-using cga::Sph;
-using cga::Tnv;
-using cga::Trs;
-using cga::Trv;
-using cga::Vec;
-
-#define VERSOR_FN(...) overload([] __VA_ARGS__)
 
 // One overload per round type (Pnt read as a dual sphere, Par, Cir, Sph) of a query F.
 #define VERSOR_ROUNDS(F)                                          \
@@ -59,16 +30,6 @@ using cga::Vec;
         VERSOR_FN((const Dlp& x) { return F(x); }),               \
         VERSOR_FN((const Dll& x) { return F(x); })                \
   }
-
-// k as an index 0 .. n − 1, or false.
-bool index_of(double k, int n, int& out) {
-  if (k != std::floor(k) || k < 0 || k >= n) return false;
-  out = static_cast<int>(k);
-  return true;
-}
-Checked index_error(int n) {
-  return fail("k must be a whole number from 0 to " + std::to_string(n - 1));
-}
 
 // Entry k (0..15) of the column-major 4×4 matrix.
 Checked matrix_entry(const std::array<double, 16>& m, double k) {
