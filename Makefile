@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo Ninja || echo "Unix Makefiles")
 
-# The Debian packages of DESIGN.md (plus the build tools themselves).
+# The Debian packages every part needs (plus the build tools themselves).
 PACKAGES := g++ cmake ninja-build pkg-config \
   portaudio19-dev liblo-dev liblo-tools librtmidi-dev libglfw3-dev libegl-dev libepoxy-dev libglm-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libsndfile1-dev libmysofa-dev libfftw3-dev \

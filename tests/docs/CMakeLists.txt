@@ -54,3 +54,7 @@ add_test(NAME docs.commands_drift COMMAND docs_commands --bin $<TARGET_FILE_DIR:
   --source ${CMAKE_CURRENT_SOURCE_DIR} drift/drift.md)
 set_tests_properties(docs.commands_drift PROPERTIES PASS_REGULAR_EXPRESSION
   "drift/drift.md:34: versor eval '1 \\+ 1'.*3 commands run, 1 failed; 1 blocks marked not run")
+
+# README.md → docs/architecture.md → CONTRIBUTING.md name every folder and every part between them.
+add_test(NAME docs.folders COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P
+  ${CMAKE_CURRENT_SOURCE_DIR}/folders.cmake)
