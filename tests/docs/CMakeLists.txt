@@ -2,8 +2,13 @@
 # run (its value comments checked), and every `versor …` command the pages show run and its output
 # compared (CONTRIBUTING.md, "Docs that are run"). The pages use every part, so these tests are built
 # only when every part is; drift/ holds a page that drifted on purpose, to show that both catch it.
+
+# README.md → docs/architecture.md → CONTRIBUTING.md name every folder and every part between them.
+add_test(NAME docs.folders COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P
+  ${CMAKE_CURRENT_SOURCE_DIR}/folders.cmake)
+
 if(NOT TARGET versor::scene OR NOT TARGET versor::runtime OR NOT TARGET versor::sim)
-  message(STATUS "tests/docs: left out (the pages use every part; VERSOR_WITHOUT leaves one out)")
+  message(STATUS "tests/docs: the C++ blocks and commands left out (the pages use every part; VERSOR_WITHOUT leaves one out)")
   return()
 endif()
 
@@ -54,7 +59,3 @@ add_test(NAME docs.commands_drift COMMAND docs_commands --bin $<TARGET_FILE_DIR:
   --source ${CMAKE_CURRENT_SOURCE_DIR} drift/drift.md)
 set_tests_properties(docs.commands_drift PROPERTIES PASS_REGULAR_EXPRESSION
   "drift/drift.md:34: versor eval '1 \\+ 1'.*3 commands run, 1 failed; 1 blocks marked not run")
-
-# README.md → docs/architecture.md → CONTRIBUTING.md name every folder and every part between them.
-add_test(NAME docs.folders COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P
-  ${CMAKE_CURRENT_SOURCE_DIR}/folders.cmake)
