@@ -50,12 +50,13 @@ add_test(NAME docs.cpp COMMAND docs_cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.commands COMMAND docs_commands --bin $<TARGET_FILE_DIR:versor> --source ${PROJECT_SOURCE_DIR}
   ${docs_pages})
 
-# The page that drifted: one value comment and one command output of three are wrong, and each is found.
+# The page that drifted: one value comment of four and two outputs of five are wrong, and each is found.
+# (No ';' in these patterns: CMake would split a pattern there into two, either of which passes.)
 versor_docs_program(docs_cpp_drift ${CMAKE_CURRENT_SOURCE_DIR} drift/drift.md)
 add_test(NAME docs.cpp_drift COMMAND docs_cpp_drift)
 set_tests_properties(docs.cpp_drift PROPERTIES PASS_REGULAR_EXPRESSION
-  "drift/drift.md:9: the comment says 3 \\(3\\), the value is 2.*3 C\\+\\+ blocks run, 4 value comments checked, 1 failed; 1 blocks marked not compiled")
+  "drift/drift.md:9: the comment says 3 \\(3\\), the value is 2.*3 C\\+\\+ blocks run, 4 value comments checked, 1 failed. 1 blocks marked not compiled")
 add_test(NAME docs.commands_drift COMMAND docs_commands --bin $<TARGET_FILE_DIR:versor>
   --source ${CMAKE_CURRENT_SOURCE_DIR} drift/drift.md)
 set_tests_properties(docs.commands_drift PROPERTIES PASS_REGULAR_EXPRESSION
-  "drift/drift.md:34: versor eval '1 \\+ 1'.*3 commands run, 1 failed; 1 blocks marked not run")
+  "drift/drift.md:34: versor eval '1 \\+ 1'.*drift/drift.md:49: versor eval.*5 commands run, 2 failed. 1 blocks marked not run")

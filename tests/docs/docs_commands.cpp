@@ -1,14 +1,15 @@
 // docs_commands: runs every `versor …` command that README.md and docs/*.md show and checks what it prints
-// against what the page says it prints. Two forms are read (markdown.hpp finds the blocks):
+// against what the page says it prints. Three forms are read (markdown.hpp finds the blocks):
 //
-//   ```sh                                         ```
-//   versor eval 'e1 ^ e2'   # Biv: 1 e1^e2        $ versor eval 'e1 ^ e2'
-//   ```                                           Biv: 1 e1^e2
-//                                                 ```
+//   ```sh                                  ```                          ```
+//   versor eval '1 + 1'   # Sca: 2         $ versor eval '1 + 1'        a = 1 + 1      # prose
+//   ```                                    Sca: 2                       a * 3          # Sca: 6
+//                                          ```                          ```
 //
 // In a `sh` block the comment after a command is its whole output; in a transcript (a block whose lines
 // start with `$ versor`) the lines up to the next `$` are, and a comment on the `$` line is prose. In
 // both, `...` stands for any text (lines included); a command with no stated output must only succeed.
+// The third is a session of the expression language (sessions_of, below), run as `versor eval`.
 // What is compared is what a terminal shows: the diagnostics (stderr), then the value (stdout), each
 // line's trailing blanks dropped. A command expected to print `error: …` must exit non-zero, any other
 // must exit 0. Commands run in a fresh temporary folder holding `patches` (a link to the repository's
@@ -25,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -82,6 +84,36 @@ std::string tidy(const std::string& s) {
 
 bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
 
+// A block of the expression language (no fence info, no `$`): a line whose comment begins with a type
+// or a blade set and a colon (`# Pnt: 1 no`, `# {e1,e123}: …`) states the value of the program up to
+// and including that line, as `versor eval` prints it (a trailing `(…)` and a leading `≈` of the value
+// are prose). Comments of any other form are prose.
+void sessions_of(const versor::docs::Block& b, const std::string& name, std::vector<Command>& out) {
+  static const std::regex stated(R"(^([A-Z][a-z][a-z]|\{[^}]*\}): (≈ )?(.*?)(\s+\([^()]*\))?$)");
+  // The lines are the statements of one session, as typed one after another: each ends a statement.
+  std::string program;
+  for (std::size_t k = 0; k < b.lines.size(); ++k) {
+    const std::string& line = b.lines[k];
+    const std::size_t hash = versor::docs::comment_start(line, "#");
+    const std::string code(trim(std::string_view(line).substr(0, hash)));
+    if (!program.empty() && program.back() != ';') program += ';';
+    if (!code.empty()) program += (program.empty() ? "" : "\n") + code;
+    if (hash == std::string::npos) continue;
+    const std::string comment(trim(std::string_view(line).substr(hash + 1)));
+    std::smatch m;
+    if (!std::regex_match(comment, m, stated)) continue;
+    std::string quoted;
+    for (const char c : program) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    Command c;
+    c.page = name;
+    c.line = b.first_line + static_cast<int>(k);
+    c.text = "versor eval '" + quoted + "'";
+    c.stated = true;
+    c.expected = m[1].str() + ": " + m[3].str();
+    out.push_back(c);
+  }
+}
+
 std::vector<Command> commands_of(const fs::path& file, const std::string& name, int& left_out) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + file.string());
@@ -93,7 +125,10 @@ std::vector<Command> commands_of(const fs::path& file, const std::string& name, 
     const bool transcript =
         (b.info.empty() || b.info == "console") &&
         std::any_of(b.lines.begin(), b.lines.end(), [](const std::string& l) { return starts_with(l, "$ versor "); });
-    if (!sh && !transcript) continue;
+    if (!sh && !transcript) {
+      if (b.info.empty() && b.not_run.empty()) sessions_of(b, name, out);
+      continue;
+    }
     if (!b.not_run.empty()) {
       ++left_out;
       continue;
