@@ -96,6 +96,36 @@ TEST(Expression, GivesTheSessionsValues) {
   }
 }
 
+// Numbers take a short path past the blade tables: the same bits as C++'s arithmetic (a division as the
+// product by the inverse, as for a multivector), a scalar on the scalar blade, and the same errors.
+TEST(Expression, NumbersGiveCppsArithmetic) {
+  constexpr std::array<std::string_view, 2> names{"x", "y"};
+  Expression sum = compiled("x * y + x / y - y", names), products = compiled("(x ^ y) - (x <= y) + x % y", names);
+  Expression ratio = compiled("x / y", names);
+  for (const double x : {3.0, -0.1, 1e-300, 7.25})
+    for (const double y : {0.3, -2.0, 1e10}) {
+      const std::array<Value, 2> v{Value::scalar(x), Value::scalar(y)};
+      const Result<Value> s = sum.evaluate(v), p = products.evaluate(v);
+      ASSERT_TRUE(s.ok() && p.ok());
+      EXPECT_EQ(s->get(0), x * y + x * (1 / y) - y);
+      EXPECT_EQ(s->set, 1u);
+      EXPECT_EQ(s->type, Value::scalar(1).type);
+      EXPECT_EQ(p->get(0), 0.0);
+      // a number plus a vector's zero part takes the blade path: the same number
+      const Result<Value> mixed = compiled("x / y + (e1 - e1)", names).evaluate(v);
+      ASSERT_TRUE(mixed.ok());
+      EXPECT_EQ(mixed->get(0), ratio.evaluate(v)->get(0));
+    }
+  const std::array<Value, 2> zero{Value::scalar(1), Value::scalar(0)};
+  const Result<Value> by_zero = ratio.evaluate(zero);
+  ASSERT_FALSE(by_zero.ok());
+  EXPECT_NE(by_zero.error().message.find("division by 0"), std::string::npos) << by_zero.error().message;
+  const std::array<Value, 2> huge{Value::scalar(1e300), Value::scalar(1e300)};
+  const Result<Value> overflow = compiled("x * y", names).evaluate(huge);
+  ASSERT_FALSE(overflow.ok());
+  EXPECT_NE(overflow.error().message.find("not finite"), std::string::npos) << overflow.error().message;
+}
+
 TEST(Expression, UnknownNamesAreCompileTimeErrorsWithTheNearestSuggestion) {
   {
     const Error e = compile_error("ball.sped * 2");

@@ -7,6 +7,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "versor/runtime/checked.hpp"
@@ -84,7 +85,42 @@ Result<void> apply_unary(char op, const Value& a, Value& out) {
   return {};
 }
 
+namespace {
+// a op b of two numbers of one algebra (both on the scalar blade), without the blade tables: what the
+// general path gives, sooner. False for a division by 0 (the general path says why).
+bool apply_numbers(char op, const Value& a, const Value& b, Value& out) noexcept {
+  const double x = a.c[0], y = b.c[0];
+  double r;
+  switch (op) {
+    case '*':
+    case '^':
+    case 'l':
+      r = x * y;  // of scalars every product is the product
+      break;
+    case '%':
+      return false;  // 0, on the blades the general path gives
+    case '+':
+      r = x + y;
+      break;
+    case '-':
+      r = x - y;
+      break;
+    default:
+      if (y == 0) return false;
+      r = x * (1 / y);  // as the general path scales by the inverse
+  }
+  out.assign(a);
+  out.c[0] = r;
+  return true;
+}
+}  // namespace
+
 Result<void> apply_binary(char op, const Value& a, const Value& b, Value& out) {
+  if (a.set == 1 && b.set == 1 && a.algebra == b.algebra && apply_numbers(op, a, b, out)) {
+    if (!std::isfinite(out.c[0])) [[unlikely]]
+      return not_finite_result(operator_spelling(op));
+    return {};
+  }
   if (!compatible(a, b)) [[unlikely]]
     return Error{"cannot combine " + two_algebras(a, b) + " with '" + operator_spelling(op) + "': " + convert_hint};
   switch (op) {
@@ -138,7 +174,7 @@ Result<void> apply_call(const Function& f, const Value* args, std::size_t count,
   Result<Value> r = o->body(std::span<const Value>(args, count));
   if (!r) [[unlikely]]
     return Error{std::string(f.name) + ": " + r.error().message};
-  out = *r;
+  out.assign(*r);
   // A scalar result belongs to the call's algebra (generic functions build scalars of the default).
   if (out.is_scalar() && out.algebra != algebra) out = out.in(algebra);
   if (!is_finite(out)) [[unlikely]]

@@ -170,6 +170,12 @@ bool Expression::reads(std::size_t k) const noexcept {
 }
 
 Result<Value> Expression::evaluate(std::span<const Value> values) {
+  Value v;
+  if (Result<void> r = evaluate_into(values, v); !r) return std::move(r).error();
+  return v;
+}
+
+Result<void> Expression::evaluate_into(std::span<const Value> values, Value& result) {
   if (values.size() != names_.size()) [[unlikely]]
     return Error{"the expression binds " + std::to_string(names_.size()) + " names; given " +
                  std::to_string(values.size()) + " values"};
@@ -187,14 +193,15 @@ Result<Value> Expression::evaluate(std::span<const Value> values) {
         r = detail::apply_binary(s.op, operand(s.left, values), operand(s.right, values), out);
         break;
       case Step::Kind::call:
-        for (std::uint32_t k = 0; k < s.arg_count; ++k) args_[k] = operand(arg_refs_[s.first_arg + k], values);
+        for (std::uint32_t k = 0; k < s.arg_count; ++k) args_[k].assign(operand(arg_refs_[s.first_arg + k], values));
         r = detail::apply_call(*s.function, args_.data(), s.arg_count, algebra_, out);
         break;
     }
     if (!r) [[unlikely]]
       return std::move(r).error().placed(s.span);
   }
-  return operand(result_, values);
+  result.assign(operand(result_, values));
+  return {};
 }
 
 Result<double> Expression::evaluate_number(std::span<const Value> values) {

@@ -103,16 +103,15 @@ int Expressions::alias_of(int id) const noexcept { return impl_->compiled[static
 bool Expressions::evaluate(int id, rt::Value& out, std::string& why) {
   Impl::Compiled& c = impl_->compiled[static_cast<std::size_t>(id)];
   if (c.alias >= 0) {
-    out = impl_->values[static_cast<std::size_t>(c.alias)];
+    out.assign(impl_->values[static_cast<std::size_t>(c.alias)]);
     return true;
   }
-  for (std::size_t k = 0; k < c.slots.size(); ++k) c.inputs[k] = impl_->values[static_cast<std::size_t>(c.slots[k])];
-  rt::Result<rt::Value> r = c.expression->evaluate(c.inputs);
-  if (!r) {
+  for (std::size_t k = 0; k < c.slots.size(); ++k)
+    c.inputs[k].assign(impl_->values[static_cast<std::size_t>(c.slots[k])]);
+  if (rt::Result<void> r = c.expression->evaluate_into(c.inputs, out); !r) {
     why = r.error().message;
     return false;
   }
-  out = *r;
   return true;
 }
 

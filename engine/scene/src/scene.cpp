@@ -125,7 +125,7 @@ cga::Vec Scene::boost_vector(int entity) const noexcept {
 }
 
 int Scene::mapping_count() const noexcept { return static_cast<int>(impl_->mappings.size()); }
-const MappingSpec& Scene::mapping(int k) const noexcept { return impl_->mappings[static_cast<std::size_t>(k)].spec; }
+const MappingSpec& Scene::mapping(int k) const noexcept { return impl_->patch.mappings[static_cast<std::size_t>(k)]; }
 const Transfer& Scene::transfer(int k) const noexcept { return impl_->mappings[static_cast<std::size_t>(k)].transfer; }
 double Scene::smoothing(int k) const noexcept { return impl_->mappings[static_cast<std::size_t>(k)].smoothing.tau(); }
 bool Scene::set_transfer(int k, const Transfer& t) noexcept {
@@ -216,10 +216,12 @@ void Scene::adopt(const Scene& previous) {
   for (int i = 0; i < p.params.size(); ++i)
     if (const auto j = s.params.find(p.params[i].name))
       if (s.params[*j].declared == p.params[i].declared) s.params.set(*j, p.params.get(i));
-  for (Mapping& m : s.mappings)
-    for (const Mapping& old : p.mappings)
-      if (old.spec.to == m.spec.to && old.spec.from.text == m.spec.from.text && old.smoothing.started())
-        m.smoothing.reset(old.smoothing.value());
+  for (std::size_t k = 0; k < s.mappings.size(); ++k)
+    for (std::size_t j = 0; j < p.mappings.size(); ++j) {
+      const MappingSpec &now = s.patch.mappings[k], &was = p.patch.mappings[j];
+      if (was.to == now.to && was.from.text == now.from.text && p.mappings[j].smoothing.started())
+        s.mappings[k].smoothing.reset(p.mappings[j].smoothing.value());
+    }
   settle(s);
 }
 

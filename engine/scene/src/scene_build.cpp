@@ -466,7 +466,6 @@ void Builder::add_mappings() {
   for (std::size_t k = 0; k < patch_.mappings.size(); ++k) {
     const MappingSpec& s = patch_.mappings[k];
     Mapping m;
-    m.spec = s;
     detail::ExpressionError err;
     if (s.from.empty()) {
       fail(s.at, "a mapping needs 'from' (a feature or an expression)");
@@ -522,7 +521,8 @@ void Builder::check_types() {
   };
   const auto vector = [](const rt::Value& x) { return (x.set & ~ga::cga_sets::Vec) == 0; };
   const auto cga_value = [](const rt::Value& x) { return x.algebra == rt::AlgebraId::cga; };
-  for (const Mapping& m : s.mappings) check(m.expression, m.spec.from, "mapping 'from'", scalar, "a number");
+  for (std::size_t k = 0; k < s.mappings.size(); ++k)
+    check(s.mappings[k].expression, s.patch.mappings[k].from, "mapping 'from'", scalar, "a number");
   for (std::size_t i = 0; i < s.entities.size(); ++i) {
     const Entity& e = s.entities[i];
     const EntitySpec& sp = *specs_[i];

@@ -100,8 +100,9 @@ struct VoiceControls {
   cga::Vec previous_joint{0, 0, 0};  // for a voice on a chain's joint: its position last frame
 };
 
+// What a step reads of a mapping, kept small so that a thousand of them stay in cache; its spec is
+// Impl::patch.mappings at the same index.
 struct Mapping {
-  MappingSpec spec;
   int expression = -1;  // its `from`
   int direct = -1;      // the feature index when `from` is one feature (no evaluation)
   int target = -1;      // parameter index

@@ -348,9 +348,18 @@ void compute_voices(Scene::Impl& s) {
 
 }  // namespace
 
+namespace {
+// "mapping 3 ('ball.speed' to 'tone.gain_db')", for reports.
+std::string describe_mapping(const Scene::Impl& s, std::size_t k) {
+  const MappingSpec& m = s.patch.mappings[k];
+  return "mapping " + std::to_string(k + 1) + " ('" + m.from.text + "' to '" + m.to + "')";
+}
+}  // namespace
+
 void apply_mappings(Scene::Impl& s, double dt) {
   rt::Value v;
   std::string why;
+  const double t = static_cast<double>(s.frame) * s.dt;
   for (std::size_t k = 0; k < s.mappings.size(); ++k) {
     Mapping& m = s.mappings[k];
     if (m.target < 0) continue;
@@ -362,8 +371,7 @@ void apply_mappings(Scene::Impl& s, double dt) {
         ++s.health.expression_errors;
         if (!m.reported) {
           m.reported = true;
-          s.reports.push_back("mapping " + std::to_string(k + 1) + " ('" + m.spec.from.text + "' to '" + m.spec.to +
-                              "') failed at t = " + std::to_string(static_cast<double>(s.frame) * s.dt) + " s: " + why);
+          s.reports.push_back(describe_mapping(s, k) + " failed at t = " + std::to_string(t) + " s: " + why);
         }
         continue;
       }
@@ -374,10 +382,8 @@ void apply_mappings(Scene::Impl& s, double dt) {
       ++s.health.mapping_nan;
       if (!m.reported) {
         m.reported = true;
-        s.reports.push_back(
-            "mapping " + std::to_string(k + 1) + " ('" + m.spec.from.text + "' to '" + m.spec.to +
-            "') gave a value that is not finite at t = " + std::to_string(static_cast<double>(s.frame) * s.dt) +
-            " s; '" + m.spec.to + "' keeps its value (counted, reported once)");
+        s.reports.push_back(describe_mapping(s, k) + " gave a value that is not finite at t = " + std::to_string(t) +
+                            " s; '" + s.patch.mappings[k].to + "' keeps its value (counted, reported once)");
       }
       continue;
     }

@@ -50,6 +50,8 @@ class Expression {
   // The value with names[k] = values[k] (values.size() == the number of bound names). Allocates
   // nothing unless it fails.
   [[nodiscard]] Result<Value> evaluate(std::span<const Value> values);
+  // The same, written into out (a host's value, reused every frame: nothing copied twice).
+  [[nodiscard]] Result<void> evaluate_into(std::span<const Value> values, Value& out);
   // The value as a number: an error when it is not a scalar.
   [[nodiscard]] Result<double> evaluate_number(std::span<const Value> values);
 

@@ -141,6 +141,16 @@ struct Value {
     return v;
   }
 
+  // This value becomes v, copying only v's `size` coefficients (those past `size` are never read): a
+  // number is copied in a few bytes, not a whole array.
+  constexpr void assign(const Value& v) noexcept {
+    set = v.set;
+    type = v.type;
+    size = v.size;
+    algebra = v.algebra;
+    for (int k = 0; k < v.size; ++k) c[static_cast<std::size_t>(k)] = v.c[static_cast<std::size_t>(k)];
+  }
+
   [[nodiscard]] constexpr bool named() const noexcept { return type >= 0; }
   // Only scalar blades (or none): a number, which combines with values of every algebra.
   [[nodiscard]] constexpr bool is_scalar() const noexcept { return (set & ~BladeSet{1}) == 0; }
