@@ -18,8 +18,22 @@ int ParamTable::add(Param p) {
   p.declared = p.value;
   const int i = static_cast<int>(params_.size());
   index_.emplace(p.name, i);
+  slots_.push_back({p.value, p.min, p.max, p.integer});
   params_.push_back(std::move(p));
   return i;
+}
+
+Param ParamTable::operator[](int i) const {
+  Param p = params_[static_cast<std::size_t>(i)];
+  p.value = get(i);
+  return p;
+}
+
+std::vector<Param> ParamTable::all() const {
+  std::vector<Param> out;
+  out.reserve(params_.size());
+  for (int i = 0; i < size(); ++i) out.push_back((*this)[i]);
+  return out;
 }
 
 std::optional<int> ParamTable::find(std::string_view name) const {

@@ -214,8 +214,8 @@ void Scene::adopt(const Scene& previous) {
   // a parameter the new patch gives as the old one did keeps its value (one set live, or mapped); one the
   // patch now gives differently takes the patch's new value
   for (int i = 0; i < p.params.size(); ++i)
-    if (const auto j = s.params.find(p.params[i].name))
-      if (s.params[*j].declared == p.params[i].declared) s.params.set(*j, p.params.get(i));
+    if (const auto j = s.params.find(p.params.name(i)))
+      if (s.params.declared(*j) == p.params.declared(i)) s.params.set(*j, p.params.get(i));
   for (std::size_t k = 0; k < s.mappings.size(); ++k)
     for (std::size_t j = 0; j < p.mappings.size(); ++j) {
       const MappingSpec &now = s.patch.mappings[k], &was = p.patch.mappings[j];

@@ -34,23 +34,34 @@ class ParamTable {
   // Adds p (its value clamped into range) and returns its index; names must be new.
   int add(Param p);
   [[nodiscard]] std::optional<int> find(std::string_view name) const;
-  [[nodiscard]] double get(int i) const noexcept { return params_[static_cast<std::size_t>(i)].value; }
+  [[nodiscard]] double get(int i) const noexcept { return slots_[static_cast<std::size_t>(i)].value; }
   // Sets the value, clamped into the parameter's range (rounded for integer parameters); a NaN is refused
   // (the value stays) and false returned.
   bool set(int i, double v) noexcept {
     if (v != v) return false;  // NaN
-    Param& p = params_[static_cast<std::size_t>(i)];
-    v = v < p.min ? p.min : (v > p.max ? p.max : v);
-    p.value = p.integer ? std::round(v) : v;
+    Slot& s = slots_[static_cast<std::size_t>(i)];
+    v = v < s.min ? s.min : (v > s.max ? s.max : v);
+    s.value = s.integer ? std::round(v) : v;
     return true;
   }
-  [[nodiscard]] const Param& operator[](int i) const noexcept { return params_[static_cast<std::size_t>(i)]; }
-  [[nodiscard]] int size() const noexcept { return static_cast<int>(params_.size()); }
-  [[nodiscard]] const std::vector<Param>& all() const noexcept { return params_; }
+  [[nodiscard]] const std::string& name(int i) const noexcept { return params_[static_cast<std::size_t>(i)].name; }
+  // What the patch gave parameter i (its value may since have been set live).
+  [[nodiscard]] double declared(int i) const noexcept { return params_[static_cast<std::size_t>(i)].declared; }
+  // Parameter i as added, with its current value.
+  [[nodiscard]] Param operator[](int i) const;
+  [[nodiscard]] int size() const noexcept { return static_cast<int>(slots_.size()); }
+  // Every parameter with its current value (a copy).
+  [[nodiscard]] std::vector<Param> all() const;
   [[nodiscard]] std::vector<std::string_view> names() const;
 
  private:
-  std::vector<Param> params_;
+  // What a frame reads and writes, apart from the names and texts: thousands of them stay in cache.
+  struct Slot {
+    double value, min, max;
+    bool integer;
+  };
+  std::vector<Slot> slots_;
+  std::vector<Param> params_;  // their descriptions; `value` is slots_'s
   std::unordered_map<std::string, int> index_;
 };
 
