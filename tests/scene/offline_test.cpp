@@ -2,6 +2,7 @@
 // voice is heard at f c/(c − v) and a receding one at f c/(c + v) (the moving-source Doppler formula),
 // measured by counting zero crossings; the render is the patch's length.
 #include <gtest/gtest.h>
+#include <unistd.h>  // getpid: a file of its own per test process
 
 #include <chrono>
 #include <cmath>
@@ -53,7 +54,8 @@ struct Rendered {
 };
 
 Rendered render(const std::string& text, double seconds, const std::string& name) {
-  const fs::path file = fs::temp_directory_path() / ("versor_offline_" + name + ".wav");
+  const fs::path file =
+      fs::temp_directory_path() / ("versor_offline_" + name + "_" + std::to_string(::getpid()) + ".wav");
   vs::AudioRender options;
   options.seconds = seconds;
   options.file = file;
@@ -124,7 +126,8 @@ TEST(Offline, TwoRendersOfAPatchAreByteIdentical) {
     for (const fs::path& patch : patches) {
       const vs::LoadedPatch p = vs::load_patch(patch);
       EXPECT_TRUE(p) << patch;
-      const fs::path file = fs::temp_directory_path() / ("versor_twice_" + patch.stem().string() + ".wav");
+      const fs::path file = fs::temp_directory_path() /
+                            ("versor_twice_" + patch.stem().string() + "_" + std::to_string(::getpid()) + ".wav");
       vs::AudioRender r;
       r.seconds = 2;
       r.file = file;

@@ -2,6 +2,7 @@
 // swapped in at a frame boundary; entities that keep their names keep their state; a broken patch leaves
 // the old one; the sound across a swap has no step larger than the signals' own slope allows.
 #include <gtest/gtest.h>
+#include <unistd.h>  // getpid: a file of its own per test process
 
 #include <chrono>
 #include <cmath>
@@ -20,7 +21,8 @@ using namespace std::chrono_literals;
 
 struct Folder {
   fs::path path;
-  explicit Folder(const std::string& name) : path(fs::temp_directory_path() / ("versor_reload_" + name)) {
+  explicit Folder(const std::string& name)
+      : path(fs::temp_directory_path() / ("versor_reload_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(path);
     fs::create_directories(path);
   }
