@@ -7,9 +7,10 @@ find_package(Threads REQUIRED)
 # DSP units are header-only (one per header); the set-up heavy parts and the library glue are here.
 add_library(versor_audio STATIC
   src/rt_guard.cpp src/engine.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
-  src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp)
+  src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp
+  src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp)
 add_library(versor::audio ALIAS versor_audio)
 target_include_directories(versor_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Positions and orientations are the algebra's Vec and Rot (header-only versor::ga).
 target_link_libraries(versor_audio PUBLIC versor::ga PkgConfig::VERSOR_AUDIO_DEPS Threads::Threads
-  PRIVATE tomlplusplus::tomlplusplus)
+  PRIVATE tomlplusplus::tomlplusplus versor::geo)
