@@ -8,7 +8,7 @@ find_package(Threads REQUIRED)
 add_library(versor_audio STATIC
   src/rt_guard.cpp src/engine.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
   src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp
-  src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp)
+  src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp src/field.cpp)
 add_library(versor::audio ALIAS versor_audio)
 target_include_directories(versor_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Positions and orientations are the algebra's Vec and Rot (header-only versor::ga).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <versor/audio/engine.hpp>
+#include <versor/audio/field.hpp>
 #include <versor/audio/rt_guard.hpp>
 
 namespace versor::audio {
@@ -405,6 +406,11 @@ void Engine::process(float* const* out, int frames) noexcept {
     render(done, seg);
     done += seg;
   }
+  // Fields on the bus first (they move the voices' mix), then those from files.
+  for (int pass = 0; pass < 2; ++pass)
+    for (auto& slot : fields_)
+      if (SoundField* f = slot.load(std::memory_order_acquire))
+        if ((f->input() == SoundField::Input::bus) == (pass == 0)) f->render(bus_.data(), now_, frames);
   spatialiser_->finish(bus_.data(), out, frames);
   for (int c = 0; c < no; ++c) {
     float peak = 0;
@@ -416,6 +422,29 @@ void Engine::process(float* const* out, int frames) noexcept {
   clock_.store(now_, std::memory_order_release);
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   meters_.block(static_cast<float>(spent * config_.sample_rate / frames), active_count_);
+}
+
+bool Engine::attach_field(SoundField* field) {
+  if (!field) return false;
+  field->prepare(*spatialiser_, config_.block_size);
+  for (auto& slot : fields_) {
+    SoundField* empty = nullptr;
+    if (slot.compare_exchange_strong(empty, field, std::memory_order_acq_rel)) return true;
+  }
+  return false;
+}
+
+void Engine::detach_field(SoundField* field) noexcept {
+  for (auto& slot : fields_) {
+    SoundField* f = field;
+    slot.compare_exchange_strong(f, nullptr, std::memory_order_acq_rel);
+  }
+}
+
+void Engine::wait_for_fields(int frames) const noexcept {
+  for (const auto& slot : fields_)
+    if (SoundField* f = slot.load(std::memory_order_acquire))
+      if (AmbixStream* s = f->stream()) s->wait_ready(frames);
 }
 
 }  // namespace versor::audio

@@ -28,6 +28,7 @@ void OfflineRenderer::render(std::int64_t frames, const FrameFn& on_frame, const
       on_frame(next_frame_, frame_end(next_frame_));
       ++next_frame_;
     }
+    engine_.wait_for_fields(n);  // a field read from disk is ready: offline never underruns
     engine_.process(out_.data(), n);
     if (sink) sink(out_.data(), n);
     done += n;

@@ -39,6 +39,8 @@
 
 namespace versor::audio {
 
+class SoundField;
+
 struct EngineConfig {
   float sample_rate = 48000.0f;  // 44100, 48000, 88200 or 96000
   int block_size = 128;          // a power of two, 16 … 2048
@@ -76,6 +78,17 @@ class Engine {
   [[nodiscard]] int active_voices() const noexcept { return active_count_; }
   // The direct path (Spatialiser::direct_slots) the source's voice holds, −1 for none.
   [[nodiscard]] int direct_slot_of(std::uint32_t id) const noexcept;
+
+  // Sound fields (field.hpp), up to max_fields, mixed into the bus each block after the voices (fields
+  // on the bus itself first). attach_field prepares the field for the spatialiser (throws what
+  // SoundField::prepare throws) and hands it to the audio thread; false when every slot is taken.
+  // detach_field takes it back: the caller keeps the field alive until now() has moved on by a block
+  // (or the engine no longer runs). Neither is for the audio thread.
+  static constexpr int max_fields = 8;
+  bool attach_field(SoundField* field);
+  void detach_field(SoundField* field) noexcept;
+  // Offline renders, before each process(): waits until every file field holds the next `frames`.
+  void wait_for_fields(int frames) const noexcept;
 
  private:
   struct Track {                   // per source id
@@ -133,6 +146,7 @@ class Engine {
   std::vector<float> nearest_d2_;
   std::int64_t blocks_ = 0;
   float direct_step_ = 1;  // λ's change per block: the bed ↔ direct crossfade takes ~20 ms
+  std::atomic<SoundField*> fields_[max_fields] = {};
 };
 
 }  // namespace versor::audio
