@@ -136,10 +136,12 @@ std::string in_section(const detail::Section& s, const detail::Key& k) {
     if (k.kinds == detail::chain_bit) kind = "chain";
     if (k.kinds == detail::field_bits) kind = "fluid";
     if (k.kinds == detail::mesh_bit) kind = "mesh";
+    if (k.kinds == detail::sound_field_bit) kind = "field";
     std::string out = "[[entity]]\n" + unless("name", "name = 'e'");
     if (k.name != "kind") out += "kind = '" + kind + "'\n";
     if (kind == "element") out += unless("element", "element = 'point(0, 0, 0)'");
     if (kind == "chain") out += unless("joints", "joints = 3");
+    if (kind == "field") out += unless("file", "file = 'sounds/field_ambix.wav'");
     return out + example + "\n";
   }
   if (id == "keyframe")

@@ -20,7 +20,9 @@ constexpr Range open_between(double lo, double hi) { return {lo, hi, true, true}
 // The allowed names of each choice, in the order of patch.hpp's enumerations.
 constexpr std::array<std::string_view, 4> spatialisers{"stereo", "vbap", "ambisonics", "binaural"};
 constexpr std::array<std::string_view, 4> distance_laws{"none", "inverse", "inverse_square", "linear"};
-constexpr std::array<std::string_view, 6> kinds{"frame", "element", "chain", "fluid", "hyper_fluid", "mesh"};
+constexpr std::array<std::string_view, 7> kinds{"frame", "element", "chain", "fluid", "hyper_fluid", "mesh", "field"};
+constexpr std::array<std::string_view, 2> field_inputs{"file", "bus"};
+constexpr std::array<std::string_view, 4> field_weights{"dominance", "level", "diffuse", "tensor"};
 constexpr std::array<std::string_view, 3> interpolations{"linear", "quadric", "cubic"};
 constexpr std::array<std::string_view, 3> shapes{"grid", "sphere", "torus"};
 constexpr std::array<std::string_view, 7> waveforms{"sine",        "saw",        "square", "triangle",
@@ -71,7 +73,7 @@ const std::array top_keys{
         .section = "listener"},
     Key{.name = "entity",
         .type = KeyType::tables,
-        .description = "the things of the piece: frames, elements, chains, fluids, meshes",
+        .description = "the things of the piece: frames, elements, chains, fluids, meshes, sound fields",
         .example = "[[entity]]",
         .section = "entity"},
     Key{.name = "voice",
@@ -256,7 +258,8 @@ const std::array entity_keys{
     Key{.name = "kind",
         .type = KeyType::choice,
         .fallback = R"~("frame")~",
-        .description = "what it is: a frame, a CGA element, a chain of joints, a fluid, a mesh",
+        .description =
+            "what it is: a frame, a CGA element, a chain of joints, a fluid, a mesh, a sound field (an Ambisonic bed)",
         .example = R"~(kind = "chain")~",
         .names = kinds,
         .kinds = E,
@@ -452,6 +455,63 @@ const std::array entity_keys{
         .description = "a fluid whose flow warps the mesh (otherwise the mesh's own versor moves it)",
         .example = R"~(field = "water")~",
         .kinds = mesh_bit},
+    Key{.name = "file",
+        .type = KeyType::text,
+        .description = "the AmbiX file a sound field plays (ACN, SN3D, 4, 9 or 16 channels, the output's rate), "
+                       "relative to the patch's folder; needed when input = \"file\"",
+        .example = R"~(file = "sounds/field_ambix.wav")~",
+        .kinds = sound_field_bit},
+    Key{.name = "input",
+        .type = KeyType::choice,
+        .fallback = R"~("file")~",
+        .description = "what the field plays: its file, or the engine's own Ambisonic bus (the voices' mix, moved "
+                       "in place; needs ambisonics or binaural output)",
+        .example = R"~(input = "bus")~",
+        .names = field_inputs,
+        .kinds = sound_field_bit},
+    Key{.name = "gain_db",
+        .type = KeyType::number,
+        .fallback = "0",
+        .range = between(-120, 24),
+        .unit = "dB",
+        .description = "the field's level (parameter <field>.gain_db)",
+        .example = "gain_db = -6",
+        .kinds = sound_field_bit},
+    Key{.name = "rapidity",
+        .type = KeyType::number,
+        .fallback = "0",
+        .range = between(-10, 10),
+        .description = "φ of the sphere's boost exp(−½ φ t̂∧e−): directions pulled towards `toward` as a Lorentz "
+                       "boost pulls the sky (parameter <field>.rapidity; 0: none)",
+        .example = "rapidity = 0.5",
+        .kinds = sound_field_bit},
+    Key{.name = "toward",
+        .type = KeyType::vector,
+        .fallback = "[0, 0, -1]",
+        .description = "the boost's direction, in the field's own axes (engine axes: −z ahead of an unturned field)",
+        .example = "toward = [-1, 0, 0]",
+        .kinds = sound_field_bit},
+    Key{.name = "weight",
+        .type = KeyType::choice,
+        .fallback = R"~("dominance")~",
+        .description = "the gain of a boosted plane wave: D (Gerzon's dominance at order 1), 1 (each keeps its level), "
+                       "1/D (a diffuse field stays diffuse), D^N (exact at every order)",
+        .example = R"~(weight = "level")~",
+        .names = field_weights,
+        .kinds = sound_field_bit},
+    Key{.name = "repeat",
+        .type = KeyType::boolean,
+        .fallback = "true",
+        .description = "the file plays in a loop (else once, then silence)",
+        .example = "repeat = false",
+        .kinds = sound_field_bit},
+    Key{.name = "moves_voices",
+        .type = KeyType::boolean,
+        .fallback = "false",
+        .description = "the field's map moves every voice's direction too (their distance kept, their gain the "
+                       "weight's), so the scene's sources and the field move together",
+        .example = "moves_voices = true",
+        .kinds = sound_field_bit},
     Key{.name = "color",
         .type = KeyType::vector,
         .fallback = "[1, 1, 1]",
@@ -756,8 +816,9 @@ const std::array all_sections{
             "but name and kind, and voices are heard from it.",
             entity_keys},
     Section{"entity", "[[entity]]",
-            "An entity: a frame moved by its generators, which may carry a CGA element, a chain, a fluid or a "
-            "mesh. The keys marked for a kind are that kind's alone.",
+            "An entity: a frame moved by its generators, which may carry a CGA element, a chain, a fluid, a "
+            "mesh or a sound field (an Ambisonic bed its rotation turns and its rapidity boosts: docs/audio.md). "
+            "The keys marked for a kind are that kind's alone.",
             entity_keys},
     Section{"twist", "twist",
             "A twist (in [[entity]] or [listener]): the screw exp(t L) about a line, as a table, or `twist = "

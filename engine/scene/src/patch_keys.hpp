@@ -62,9 +62,10 @@ enum KindBit : std::uint8_t {
   fluid_bit = 8,
   hyper_fluid_bit = 16,
   mesh_bit = 32,
-  listener_bit = 64,
-  every_entity = 63,
-  every_frame = 127,  // every entity, and the listener
+  sound_field_bit = 64,
+  listener_bit = 128,
+  every_entity = 127,
+  every_frame = 255,  // every entity, and the listener
   field_bits = fluid_bit | hyper_fluid_bit
 };
 

@@ -147,6 +147,8 @@ void read_forces(TableReader& r, EntitySpec& e) {
 }
 
 // The keys of a frame (placement, motion, picture) and of each kind: [[entity]] and [listener].
+fs::path folder_of(const Context& c, const Where& at);
+
 void read_entity_keys(TableReader& r, EntitySpec& e) {
   Context& c = r.context();
   r.vector("position", e.position);
@@ -196,13 +198,23 @@ void read_entity_keys(TableReader& r, EntitySpec& e) {
   r.number("minor_radius", e.minor_radius);
   r.name("field", e.field, &e.field_at);
 
+  r.text("file", e.file, &e.file_at);
+  r.choice("input", e.input);
+  r.choice("weight", e.weight);
+  r.number("gain_db", e.gain_db);
+  r.number("rapidity", e.rapidity);
+  r.vector("toward", e.toward);
+  r.boolean("repeat", e.repeat);
+  r.boolean("moves_voices", e.moves_voices);
+
   r.vector("color", e.color);
   r.number("alpha", e.alpha);
   r.number("line_width", e.line_width);
   r.boolean("visible", e.visible);
 }
 
-constexpr std::array<std::string_view, 6> kind_names{"frame", "element", "chain", "fluid", "hyper_fluid", "mesh"};
+constexpr std::array<std::string_view, 7> kind_names{"frame",       "element", "chain", "fluid",
+                                                     "hyper_fluid", "mesh",    "field"};
 
 EntitySpec read_entity(Context& c, const toml::table& t) {
   EntitySpec e;
@@ -231,6 +243,16 @@ EntitySpec read_entity(Context& c, const toml::table& t) {
     };
     count(e.links.size(), "links");
     count(e.limits.size(), "limits");
+  }
+  if (e.kind == EntityKind::sound_field) {
+    if (e.input == FieldInput::file && !r.has("file")) missing(r, "file");
+    if (!e.file.empty()) {
+      const fs::path p = folder_of(c, e.file_at) / e.file;
+      if (fs::exists(p))
+        e.file_path = p.lexically_normal();
+      else
+        c.error(e.file_at, "sound field file '" + e.file + "' not found (a path is relative to the patch's folder)");
+    }
   }
   if (e.kind == EntityKind::fluid || e.kind == EntityKind::hyper_fluid) {
     const long long cells = 1LL * e.cells[0] * e.cells[1] * e.cells[2];

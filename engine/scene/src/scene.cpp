@@ -185,6 +185,7 @@ double Scene::feature(int index) const noexcept { return impl_->features[static_
 const std::vector<std::string>& Scene::feature_names() const noexcept { return impl_->feature_names; }
 
 std::span<const VoiceState> Scene::voices() const noexcept { return impl_->voices; }
+std::span<const FieldState> Scene::fields() const noexcept { return impl_->fields; }
 const Health& Scene::health() const noexcept { return impl_->health; }
 std::vector<std::string> Scene::take_reports() {
   std::vector<std::string> out;

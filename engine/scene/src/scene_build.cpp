@@ -241,6 +241,25 @@ void Builder::add_payload(Entity& e, const EntitySpec& spec) {
       e.field.gain = param({n + ".force.gain", 1, 0, 100, "", "the gain of the field's forces"});
       break;
     }
+    case EntityKind::sound_field: {
+      FieldState f;
+      f.name = n;
+      f.entity = static_cast<int>(impl_->entities.size());  // this entity, added after its payload
+      f.file = spec.file_path;
+      f.input = spec.input;
+      f.weight = spec.weight;
+      f.repeat = spec.repeat;
+      f.moves_voices = spec.moves_voices;
+      const Vec t = triple(spec.toward, "toward");
+      const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+      if (len > 0) f.toward = (1.0 / len) * t;
+      impl_->fields.push_back(f);
+      impl_->field_controls.push_back(
+          {param({n + ".gain_db", number(spec.gain_db, "gain_db"), -120, 24, "dB", "the sound field's level"}),
+           param({n + ".rapidity", number(spec.rapidity, "rapidity"), -10, 10, "",
+                  "φ of the field's boost towards its direction"})});
+      break;
+    }
     case EntityKind::chain: {
       const int joints = spec.joints;
       e.chain.chain = std::make_unique<sim::Chain<double>>(static_cast<std::size_t>(joints));

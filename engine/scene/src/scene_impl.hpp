@@ -119,6 +119,8 @@ struct Scene::Impl {
   std::vector<int> order;        // stepping order (parents first)
   std::vector<VoiceState> voices;
   std::vector<VoiceControls> voice_controls;
+  std::vector<FieldState> fields;
+  std::vector<std::array<int, 2>> field_controls;  // per field: its gain_db and rapidity parameters
   std::vector<Mapping> mappings;
   ParamTable params;
   std::vector<std::string> feature_names;

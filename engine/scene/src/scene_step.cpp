@@ -385,11 +385,24 @@ void apply_mappings(Scene::Impl& s, double dt) {
   }
 }
 
+void compute_fields(Scene::Impl& s) {
+  const cga::Rot lr = s.entities[0].state.placement.rotation;
+  const double out_gain = param(s, s.output_gain);
+  for (std::size_t i = 0; i < s.fields.size(); ++i) {
+    FieldState& f = s.fields[i];
+    const Entity& e = s.entities[static_cast<std::size_t>(f.entity)];
+    f.rotation = ~lr * e.state.placement.rotation;
+    f.gain_db = static_cast<float>(param(s, s.field_controls[i][0]) + out_gain);
+    f.rapidity = param(s, s.field_controls[i][1]);
+  }
+}
+
 void settle(Scene::Impl& s) {
   if (s.name_t >= 0) s.expressions.value(s.name_t) = rt::Value::scalar(static_cast<double>(s.frame) * s.dt);
   for (const int i : s.order) update_entity(s, i, 0.0);
   compute_features(s);
   compute_voices(s);
+  compute_fields(s);
 }
 
 void advance(Scene::Impl& s) {
@@ -399,6 +412,7 @@ void advance(Scene::Impl& s) {
   compute_features(s);
   apply_mappings(s, s.dt);
   compute_voices(s);
+  compute_fields(s);
 }
 
 std::vector<Vec> mesh_vertices(MeshShape shape, int rows, int columns, double r, double minor) {

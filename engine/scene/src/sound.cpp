@@ -2,8 +2,10 @@
 #include "versor/scene/sound.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 #include <versor/audio/ambisonics.hpp>
 #include <versor/audio/binaural.hpp>
 #include <versor/audio/layout.hpp>
@@ -37,6 +39,12 @@ audio::VoiceParams voice_params(const VoiceState& v) {
 bool same_sound(const VoiceState& a, const VoiceState& b) {
   return a.waveform == b.waveform && a.seed == b.seed && a.attack == b.attack && a.decay == b.decay &&
          a.sustain == b.sustain && a.release == b.release && a.air_absorption == b.air_absorption;
+}
+
+// V = R · exp(−½ φ t̂∧e−): the field's boost in its own axes, then its rotation (listener frame, engine axes).
+audio::SphereVersor field_versor(const FieldState& f) {
+  const ga::cga_t::Vec<double> t = f.rapidity * f.toward;
+  return audio::sphere_normalised(audio::SphereVersor(audio::sphere_rotor(f.rotation) * audio::sphere_boost(t)));
 }
 
 }  // namespace
@@ -91,6 +99,39 @@ SceneSound::SceneSound(audio::Engine& engine, int queue, double crossfade)
   releases_.reserve(static_cast<std::size_t>(engine.config().max_voices));
 }
 
+SceneSound::~SceneSound() {
+  if (fields_.empty() && retired_.empty()) return;
+  for (auto& f : fields_) engine_.detach_field(f.get());
+  for (auto& f : retired_) engine_.detach_field(f.get());
+  // A live audio thread may be inside a block that holds one: let a block pass (offline, none runs).
+  const auto t0 = engine_.now();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+  while (engine_.now() == t0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+std::unique_ptr<audio::SoundField> SceneSound::open_field(const FieldState& f) const {
+  try {
+    std::unique_ptr<audio::SoundField> field;
+    const auto weight = static_cast<audio::hoa::Weight>(f.weight);
+    if (f.input == FieldInput::bus) {
+      const auto* ambi = dynamic_cast<const audio::AmbisonicEncoder*>(&engine_.spatialiser());
+      field = std::make_unique<audio::SoundField>(ambi ? ambi->order() : 1, weight);
+    } else {
+      field = std::make_unique<audio::SoundField>(
+          std::make_unique<audio::AmbixStream>(f.file.string(), static_cast<int>(engine_.config().sample_rate),
+                                               f.repeat),
+          weight);
+    }
+    field->set(field_versor(f), std::pow(10.0f, f.gain_db / 20.0f), engine_.now());
+    if (!engine_.attach_field(field.get()))
+      throw std::runtime_error("more than " + std::to_string(audio::Engine::max_fields) + " sound fields");
+    return field;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("field '" + f.name + "': " + e.what());
+  }
+}
+
 std::uint32_t SceneSound::take_id() {
   if (free_count_ == 0) throw std::runtime_error("sound: more voices than audio sources");
   const std::uint32_t id = free_[free_head_];
@@ -123,6 +164,8 @@ void SceneSound::start(const Scene& scene, std::int64_t t) {
     ids_.push_back(take_id());
     voice_on(v, ids_.back(), t, false);
   }
+  fields_.clear();
+  for (const FieldState& f : scene.fields()) fields_.push_back(open_field(f));
   publish(scene, t);
 }
 
@@ -176,6 +219,29 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
     update(was.spread, v.spread, [&](float x) { return audio::Command::set_spread(id, t, x); });
     update(was.directivity, v.directivity, [&](float x) { return audio::Command::set_directivity(id, t, x); });
   }
+  // Sound fields: each its versor and gain at t; one that moves the voices maps their directions too.
+  const auto fields = scene.fields();
+  for (std::size_t i = 0; i < fields.size() && i < fields_.size(); ++i) {
+    const FieldState& fs = fields[i];
+    const audio::SphereVersor v = field_versor(fs);
+    fields_[i]->set(v, std::pow(10.0f, fs.gain_db / 20.0f), t);
+    if (!fs.moves_voices) continue;
+    const audio::Lorentz l = audio::lorentz_of(v);
+    const auto weight = static_cast<audio::hoa::Weight>(fs.weight);
+    for (int k = 0; k < f.count; ++k) {
+      audio::SourceState& s = f.sources[static_cast<std::size_t>(k)];
+      const float d = ga::norm(s.position);
+      if (!(d > 0)) continue;
+      const audio::Vec a = audio::engine_to_adm((1.0f / d) * s.position);
+      const double u[3] = {a[0], a[1], a[2]};
+      double g[3];
+      const double scale = audio::map_direction(l, u, g);
+      s.position = d * audio::adm_to_engine(
+                           audio::Vec(static_cast<float>(g[0]), static_cast<float>(g[1]), static_cast<float>(g[2])));
+      const double w = audio::hoa::weight_of(weight, scale, fields_[i]->order());
+      if (!std::isnan(s.gain_db)) s.gain_db += static_cast<float>(20 * std::log10(w));
+    }
+  }
   engine_.snapshots().publish();
   return ok;
 }
@@ -210,6 +276,27 @@ void SceneSound::switch_to(const Scene& from, const Scene& to, std::int64_t t) {
       ++free_count_;
     }
   ids_ = std::move(ids);
+  // Sound fields that keep name, input and file keep playing; the others are detached (freed at the end:
+  // the audio thread may hold one this block) and the new ones opened.
+  const auto old_fields = from.fields();
+  std::vector<std::unique_ptr<audio::SoundField>> fields;
+  for (const FieldState& f : to.fields()) {
+    std::unique_ptr<audio::SoundField> kept_field;
+    for (std::size_t k = 0; k < old_fields.size() && k < fields_.size(); ++k)
+      if (fields_[k] && old_fields[k].name == f.name && old_fields[k].input == f.input &&
+          old_fields[k].file == f.file) {
+        kept_field = std::move(fields_[k]);
+        kept_field->set_weight(static_cast<audio::hoa::Weight>(f.weight));
+        break;
+      }
+    fields.push_back(kept_field ? std::move(kept_field) : open_field(f));
+  }
+  for (auto& old : fields_)
+    if (old) {
+      engine_.detach_field(old.get());
+      retired_.push_back(std::move(old));
+    }
+  fields_ = std::move(fields);
 }
 
 void SceneSound::stop(const Scene& scene, std::int64_t t) {

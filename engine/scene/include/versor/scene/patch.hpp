@@ -95,7 +95,10 @@ struct GeneratorsSpec {
 };
 
 // --- entities --------------------------------------------------------------------------------------
-enum class EntityKind : std::uint8_t { frame, element, chain, fluid, hyper_fluid, mesh };
+// sound_field is written kind = "field": an Ambisonic bed moved by the entity's rotation and a boost.
+enum class EntityKind : std::uint8_t { frame, element, chain, fluid, hyper_fluid, mesh, sound_field };
+enum class FieldInput : std::uint8_t { file, bus };                           // an AmbiX file, or the engine's bus
+enum class FieldWeight : std::uint8_t { dominance, level, diffuse, tensor };  // field_matrix.hpp's weights
 enum class MeshShape : std::uint8_t { grid, sphere, torus };
 
 struct ForceSpec {  // a constant (or expression-driven) push on a field: velocity added per second
@@ -139,6 +142,17 @@ struct EntitySpec {
   Number radius, minor_radius;
   std::string field;  // the field whose flow warps the mesh (else its own versor moves it)
   Where field_at;
+  // sound field (docs/audio.md, Sound fields)
+  std::string file;  // the AmbiX file, relative to the patch's folder
+  Where file_at;
+  std::filesystem::path file_path;  // found by the loader
+  FieldInput input = FieldInput::file;
+  FieldWeight weight = FieldWeight::dominance;
+  Number gain_db;             // dB
+  Number rapidity;            // φ of the boost exp(−½ φ t̂∧e−) towards `toward`
+  Triple toward{};            // the boost's direction in the field's own axes
+  bool repeat = true;         // the file plays in a loop
+  bool moves_voices = false;  // the field's map moves the directions of every voice too
   // picture
   std::array<Given<double>, 3> color{};
   Number alpha, line_width;

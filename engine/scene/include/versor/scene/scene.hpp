@@ -100,6 +100,22 @@ struct VoiceState {
   float frequency = 440, gain_db = -12, fm_ratio = 1, fm_index = 0, glide = 0, spread = 0, directivity = 0;
 };
 
+// One sound field (kind = "field"), as the audio bridge needs it: its rotation in the listener's frame (engine
+// axes) and its boost, the sphere versor V = R · exp(−½ φ t̂∧e−) (docs/audio.md, Sound fields).
+struct FieldState {
+  std::string name;
+  int entity = -1;
+  std::filesystem::path file;  // empty for the bus
+  FieldInput input = FieldInput::file;
+  FieldWeight weight = FieldWeight::dominance;
+  bool repeat = true, moves_voices = false;
+  // current, after the frame's mappings
+  cga::Rot rotation{1, 0, 0, 0};
+  cga::Vec toward{0, 0, -1};  // unit, in the field's axes
+  double rapidity = 0;
+  float gain_db = 0;
+};
+
 // How the run went: values refused because they were not finite, by where they arose.
 struct Health {
   std::uint64_t mapping_nan = 0;        // a mapping gave NaN/inf: the parameter kept its value
@@ -181,6 +197,7 @@ class Scene {
   [[nodiscard]] const std::vector<std::string>& feature_names() const noexcept;
 
   [[nodiscard]] std::span<const VoiceState> voices() const noexcept;
+  [[nodiscard]] std::span<const FieldState> fields() const noexcept;
   [[nodiscard]] const Health& health() const noexcept;
   // Messages of events reported once each (the first NaN of a mapping, ...), cleared by the call.
   [[nodiscard]] std::vector<std::string> take_reports();

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 #include <versor/audio/engine.hpp>
+#include <versor/audio/field.hpp>
 
 #include "versor/scene/patch.hpp"
 #include "versor/scene/scene.hpp"
@@ -36,19 +37,29 @@ namespace versor::scene {
 class SceneSound {
  public:
   explicit SceneSound(audio::Engine& engine, int queue = 0, double crossfade = 0.05);
+  // Detaches its sound fields, and waits (at most 50 ms) for the audio thread to let them go.
+  ~SceneSound();
+  SceneSound(const SceneSound&) = delete;
+  SceneSound& operator=(const SceneSound&) = delete;
 
-  // voice_on for every voice of the scene, at sample time t.
+  // voice_on for every voice of the scene, at sample time t; every sound field opened and attached (throws
+  // std::runtime_error naming the field: a bad file, a bus field on a bus that is not Ambisonic, too many).
   void start(const Scene& scene, std::int64_t t);
   // The frame's snapshot, stamped t (the sample time the scene's state describes), and the commands
   // for parameters that changed. False when the command queue was full (the command is counted in
   // dropped() and sent again next frame).
   bool publish(const Scene& scene, std::int64_t t);
-  // From the voices of `from` to those of `to` (a reload) at sample time t; `to` has adopted `from`.
+  // From the voices of `from` to those of `to` (a reload) at sample time t; `to` has adopted `from`. Sound
+  // fields that keep their name, input and file keep playing; the others stop and the new ones start.
   void switch_to(const Scene& from, const Scene& to, std::int64_t t);
   // Every voice released at t.
   void stop(const Scene& scene, std::int64_t t);
 
   [[nodiscard]] std::uint64_t dropped() const noexcept { return dropped_; }
+  // The engine's field for the scene's field i (Scene::fields()), for meters and tests.
+  [[nodiscard]] audio::SoundField* field(std::size_t i) const noexcept {
+    return i < fields_.size() ? fields_[i].get() : nullptr;
+  }
 
  private:
   struct Sent {  // what the engine was last told, per source id
@@ -68,6 +79,9 @@ class SceneSound {
   std::vector<audio::Command> pending_;  // commands the full queue refused, sent first next frame
   std::vector<std::pair<std::uint32_t, std::int64_t>> releases_;  // voices fading out: released at that time
   std::uint64_t dropped_ = 0;
+  std::unique_ptr<audio::SoundField> open_field(const FieldState& f) const;
+  std::vector<std::unique_ptr<audio::SoundField>> fields_;   // one per field of the current scene
+  std::vector<std::unique_ptr<audio::SoundField>> retired_;  // detached by a reload, freed at the end
 };
 
 }  // namespace versor::scene
