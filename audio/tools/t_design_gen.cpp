@@ -9,7 +9,7 @@
 // Womersley's computation of symmetric spherical designs (Womersley, "Efficient spherical designs
 // with good geometric properties", 2018), with K = ⌈(R + 3)/2⌉ + 1 pairs.
 //
-//   t_design_gen 21 31 41 51 > audio/src/t_designs.cpp
+//   t_design_gen 7 13 21 31 41 > audio/src/t_designs.cpp   (t = 41 takes a few minutes)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
