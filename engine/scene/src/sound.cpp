@@ -114,7 +114,7 @@ void SceneSound::voice_on(const VoiceState& v, std::uint32_t id, std::int64_t t,
   sp.directivity = v.directivity;
   sp.air_absorption = v.air_absorption;
   send(audio::Command::voice_on(id, t, p, engine_vec(v.position), sp));
-  sent_[id] = {v.fm_ratio, v.fm_index, v.glide, v.spread, v.directivity};
+  sent_[id] = {v.frequency, v.gain_db, v.fm_ratio, v.fm_index, v.glide, v.spread, v.directivity};
 }
 
 void SceneSound::start(const Scene& scene, std::int64_t t) {
@@ -123,6 +123,7 @@ void SceneSound::start(const Scene& scene, std::int64_t t) {
     ids_.push_back(take_id());
     voice_on(v, ids_.back(), t, false);
   }
+  frame_start_ = t;
   publish(scene, t);
 }
 
@@ -157,8 +158,7 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
       s.velocity = engine_vec(v.velocity);
       s.orientation = audio::Rot(static_cast<float>(v.orientation[0]), static_cast<float>(v.orientation[1]),
                                  static_cast<float>(v.orientation[2]), static_cast<float>(v.orientation[3]));
-      s.frequency = v.frequency;
-      s.gain_db = v.gain_db;
+      // frequency and gain stay NaN in the snapshot ("as is"): they go as commands, at their sample
     }
     Sent& was = sent_[id];
     const auto update = [&](float& last, float now, auto&& command) {
@@ -168,6 +168,10 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
       else
         ok = false;
     };
+    const std::int64_t t0 = frame_start_;
+    update(was.frequency, v.frequency,
+           [&](float x) { return audio::Command::set(id, t0, audio::VoiceParam::frequency, x); });
+    update(was.gain_db, v.gain_db, [&](float x) { return audio::Command::set(id, t0, audio::VoiceParam::gain_db, x); });
     update(was.fm_ratio, v.fm_ratio,
            [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::fm_ratio, x); });
     update(was.fm_index, v.fm_index,
@@ -177,7 +181,15 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
     update(was.directivity, v.directivity, [&](float x) { return audio::Command::set_directivity(id, t, x); });
   }
   engine_.snapshots().publish();
+  frame_start_ = t;
   return ok;
+}
+
+void SceneSound::sent(int voice, audio::VoiceParam p, float value) noexcept {
+  if (voice < 0 || static_cast<std::size_t>(voice) >= ids_.size()) return;
+  Sent& s = sent_[ids_[static_cast<std::size_t>(voice)]];
+  if (p == audio::VoiceParam::frequency) s.frequency = value;
+  if (p == audio::VoiceParam::gain_db) s.gain_db = value;
 }
 
 void SceneSound::switch_to(const Scene& from, const Scene& to, std::int64_t t) {

@@ -1,9 +1,11 @@
 // The Scene heard: the audio engine a patch's [output] asks for, and the bridge that carries the
 // Scene's voices to it — voice starts and stops through the command queue, and every frame a snapshot
-// of every voice's position, velocity and orientation in the listener's frame with its frequency and
-// gain, stamped with the sample time the frame ends at (the engine glides between snapshots, and
-// Doppler and distance follow from the motion). Parameters that change rarely (FM, glide, spread,
-// directivity) go as commands when they change.
+// of every voice's position, velocity and orientation in the listener's frame, stamped with the sample
+// time the frame ends at (the engine glides between snapshots, and Doppler and distance follow from the
+// motion). A voice's parameters (frequency, gain, FM, glide, spread, directivity) go as commands when
+// they change, stamped with the frame's start (the previous frame's end): a command is applied at its
+// exact sample, so a change the control surface sent at its own sample (a timetagged OSC bundle) is
+// recorded with sent() and not sent again, late, by the next frame.
 //
 // A hot reload (switch_to) keeps every voice that keeps its name and its sound (waveform, seed,
 // envelope): it glides to its new parameters. Others are crossfaded: the old one fades out and the
@@ -47,12 +49,18 @@ class SceneSound {
   void switch_to(const Scene& from, const Scene& to, std::int64_t t);
   // Every voice released at t.
   void stop(const Scene& scene, std::int64_t t);
+  // The control surface has itself sent the engine this value of the current scene's voice `voice`
+  // (frequency or gain_db, gain as the engine hears it: the voice's plus the output's): publish sends it
+  // only when the Scene's value differs from it.
+  void sent(int voice, audio::VoiceParam p, float value) noexcept;
+  // The source id of each voice of the current scene (changes at a reload that crossfades a voice).
+  [[nodiscard]] const std::vector<std::uint32_t>& ids() const noexcept { return ids_; }
 
   [[nodiscard]] std::uint64_t dropped() const noexcept { return dropped_; }
 
  private:
   struct Sent {  // what the engine was last told, per source id
-    float fm_ratio = 1, fm_index = 0, glide = 0, spread = 0, directivity = 0;
+    float frequency = 440, gain_db = -12, fm_ratio = 1, fm_index = 0, glide = 0, spread = 0, directivity = 0;
   };
   bool send(const audio::Command& c);
   std::uint32_t take_id();
@@ -68,6 +76,7 @@ class SceneSound {
   std::vector<audio::Command> pending_;  // commands the full queue refused, sent first next frame
   std::vector<std::pair<std::uint32_t, std::int64_t>> releases_;  // voices fading out: released at that time
   std::uint64_t dropped_ = 0;
+  std::int64_t frame_start_ = 0;  // the previous publish's t: the frame's start
 };
 
 }  // namespace versor::scene
