@@ -21,6 +21,12 @@ if(TARGET versor::scene)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_SCENE=1)
 endif()
 
+if(TARGET versor::osc)
+  target_sources(versor PRIVATE src/run.cpp)
+  target_link_libraries(versor PRIVATE versor::osc)
+  target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
+endif()
+
 if(VERSOR_BUILD_TESTS)
   # This directory is added before the top level's enable_testing(): enable it here, or ctest never
   # sees the tests below.

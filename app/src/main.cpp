@@ -1,6 +1,7 @@
 // versor: the command-line face of the engine. Sub-commands: tour, eval and table (the run-time layer),
-// devices (the audio part). A part left out of the build (VERSOR_WITHOUT=runtime, =audio) leaves its
-// sub-commands out; asked for one, versor says which part is missing and exits 1.
+// devices (the audio part), check and render (the Scene), run (the live server: osc). A part left out of the build
+// (VERSOR_WITHOUT=runtime, =audio) leaves its sub-commands out; asked for one, versor says which part is missing and
+// exits 1.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>
@@ -12,6 +13,9 @@
 #include "eval.hpp"
 #ifdef VERSOR_HAVE_SCENE
 #include "patch_commands.hpp"
+#endif
+#ifdef VERSOR_HAVE_OSC
+#include "run.hpp"
 #endif
 #include "table.hpp"
 #endif
@@ -79,6 +83,25 @@ int main(int argc, char** argv) {
   render->add_flag("--audio-only", render_options.audio_only, "only the sound");
   render->add_flag("--quiet", render_options.quiet, "no progress bar");
 #endif
+#ifdef VERSOR_HAVE_OSC
+  versor::app::RunOptions run_options;
+  auto* run = app.add_subcommand("run", "run a patch live: audio, OSC control, hot reload (docs/osc.md)");
+  run->add_option("patch", run_options.patch, "the patch file");
+  run->add_flag("--headless", run_options.headless, "without a window (the only mode in this build)");
+  run->add_option("--audio", run_options.audio, "device (PortAudio, default) or none (a clocked thread, no sound)");
+  run->add_option("--device", run_options.device, "the output device: a name, a unique part of one, or an index");
+  run->add_option("--host-api", run_options.host_api, "the host API: JACK, ALSA, ...");
+  run->add_option("--osc-port", run_options.osc_port, "the OSC port, UDP and TCP (default 57130)");
+  run->add_option("--osc-bind", run_options.osc_bind, "the address to listen on (default 127.0.0.1; 0.0.0.0: all)");
+  run->add_option("--osc-allow", run_options.osc_allow,
+                  "only these clients (IPv4 addresses or a.b.c.d/n, comma-separated)")
+      ->delimiter(',');
+  run->add_option("--record", run_options.record, "record the output to this .wav or .flac file");
+  run->add_flag("--quiet", run_options.quiet, "no status line");
+  run->add_flag("--print-address-space", run_options.print_space, "print the patch's OSC address space and exit");
+#elif defined(VERSOR_HAVE_AUDIO)
+  auto* run = absent(app, "run", "osc");
+#endif
 
   CLI11_PARSE(app, argc, argv);
   if (*tour) return versor::app::run_tour(std::cout) == 0 ? 0 : 1;
@@ -97,6 +120,11 @@ int main(int argc, char** argv) {
 #ifdef VERSOR_HAVE_SCENE
   if (*check) return versor::app::run_check(check_options, std::cout, std::cerr);
   if (*render) return versor::app::run_render(render_options, std::cout, std::cerr);
+#endif
+#ifdef VERSOR_HAVE_OSC
+  if (*run) return versor::app::run_server(run_options, std::cout, std::cerr);
+#elif defined(VERSOR_HAVE_AUDIO)
+  if (*run) return say_absent("run", "osc");
 #endif
   return 0;
 }

@@ -188,8 +188,29 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
 void SceneSound::sent(int voice, audio::VoiceParam p, float value) noexcept {
   if (voice < 0 || static_cast<std::size_t>(voice) >= ids_.size()) return;
   Sent& s = sent_[ids_[static_cast<std::size_t>(voice)]];
-  if (p == audio::VoiceParam::frequency) s.frequency = value;
-  if (p == audio::VoiceParam::gain_db) s.gain_db = value;
+  switch (p) {
+    case audio::VoiceParam::frequency:
+      s.frequency = value;
+      break;
+    case audio::VoiceParam::gain_db:
+      s.gain_db = value;
+      break;
+    case audio::VoiceParam::fm_index:
+      s.fm_index = value;
+      break;
+    case audio::VoiceParam::fm_ratio:
+      s.fm_ratio = value;
+      break;
+    case audio::VoiceParam::glide:
+      s.glide = value;
+      break;
+  }
+}
+
+void SceneSound::sent(int voice, audio::SourceParam p, float value) noexcept {
+  if (voice < 0 || static_cast<std::size_t>(voice) >= ids_.size()) return;
+  Sent& s = sent_[ids_[static_cast<std::size_t>(voice)]];
+  (p == audio::SourceParam::spread ? s.spread : s.directivity) = value;
 }
 
 void SceneSound::switch_to(const Scene& from, const Scene& to, std::int64_t t) {

@@ -50,9 +50,10 @@ class SceneSound {
   // Every voice released at t.
   void stop(const Scene& scene, std::int64_t t);
   // The control surface has itself sent the engine this value of the current scene's voice `voice`
-  // (frequency or gain_db, gain as the engine hears it: the voice's plus the output's): publish sends it
+  // (any of its parameters; gain_db as the engine hears it: the voice's plus the output's): publish sends it
   // only when the Scene's value differs from it.
   void sent(int voice, audio::VoiceParam p, float value) noexcept;
+  void sent(int voice, audio::SourceParam p, float value) noexcept;  // spread, directivity
   // The source id of each voice of the current scene (changes at a reload that crossfades a voice).
   [[nodiscard]] const std::vector<std::uint32_t>& ids() const noexcept { return ids_; }
 

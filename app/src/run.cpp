@@ -1,0 +1,309 @@
+// `versor run` (run.hpp): the threads of the live server — OSC (the Server's), render (here), audio (the
+// device's callback, or the clocked thread here) — started, watched, and stopped in reverse order.
+#include "run.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <versor/audio/device.hpp>
+#include <versor/audio/recorder.hpp>
+#include <versor/audio/rt_guard.hpp>
+#include <versor/osc/dispatcher.hpp>
+#include <versor/osc/server.hpp>
+#include <versor/osc/session.hpp>
+
+namespace versor::app {
+namespace {
+
+namespace osc = ::versor::osc;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> stop_flag{false};
+extern "C" void on_stop_signal(int) { stop_flag.store(true); }
+
+// Recording: one Recorder at a time, pushed by the audio thread through an atomic pointer (never locked);
+// a stop clears the pointer, waits until the audio thread has finished a block since (so no push is in
+// flight), then drains and closes the file.
+class Recording {
+ public:
+  Recording(int channels, int rate, std::string fallback)
+      : channels_(channels), rate_(rate), fallback_(std::move(fallback)) {}
+  ~Recording() { (void)stop(); }
+
+  // Audio thread.
+  void push(const float* const* out, int n) noexcept {
+    if (audio::Recorder* r = tap_.load(std::memory_order_acquire)) r->push(out, n);
+    blocks_.fetch_add(1, std::memory_order_release);
+  }
+  std::string start(const std::string& asked) {
+    std::lock_guard lock(mutex_);
+    if (recorder_) return "already recording to " + path_;
+    std::string path = asked.empty() ? fallback_ : asked;
+    if (path.empty()) path = "versor-take-" + std::to_string(++takes_) + ".wav";
+    if (!asked.empty()) {  // from OSC: a file of the working folder, nowhere else
+      const std::filesystem::path p(asked);
+      const auto ext = p.extension().string();
+      bool up = false;
+      for (const auto& part : p) up = up || part == "..";
+      if (p.is_absolute() || up || (ext != ".wav" && ext != ".flac"))
+        return "a recording is a .wav or .flac file of the working folder, not " + asked;
+    }
+    try {
+      recorder_ = std::make_unique<audio::Recorder>(path, channels_, rate_);
+      recorder_->start();
+    } catch (const std::exception& e) {
+      recorder_.reset();
+      return std::string("cannot record to ") + path + ": " + e.what();
+    }
+    path_ = path;
+    tap_.store(recorder_.get(), std::memory_order_release);
+    return "";
+  }
+  std::string stop(bool audio_running = true) {
+    std::lock_guard lock(mutex_);
+    if (!recorder_) return "not recording";
+    tap_.store(nullptr, std::memory_order_release);
+    const auto seen = blocks_.load(std::memory_order_acquire);
+    for (int i = 0; audio_running && i < 200 && blocks_.load(std::memory_order_acquire) < seen + 2; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    recorder_->stop();
+    lost_ += recorder_->frames_lost();
+    written_ = recorder_->frames_written();
+    recorder_.reset();
+    return "";
+  }
+  [[nodiscard]] std::string path() {
+    std::lock_guard lock(mutex_);
+    return recorder_ ? path_ : std::string();
+  }
+  [[nodiscard]] std::uint64_t lost() const noexcept { return lost_; }
+
+ private:
+  int channels_, rate_;
+  std::string fallback_, path_;
+  int takes_ = 0;
+  std::mutex mutex_;
+  std::unique_ptr<audio::Recorder> recorder_;
+  std::atomic<audio::Recorder*> tap_{nullptr};
+  std::atomic<std::uint64_t> blocks_{0};
+  std::uint64_t lost_ = 0, written_ = 0;
+};
+
+// With --audio none: Engine::process every block period (sleep_until), as a sound card would call it.
+class ClockedAudio {
+ public:
+  ClockedAudio(audio::Engine& engine, Recording& rec, osc::Shared& shared)
+      : engine_(engine), rec_(rec), shared_(shared) {
+    const int n = engine.output_channels(), b = engine.config().block_size;
+    storage_.assign(static_cast<std::size_t>(n * b), 0.0f);
+    for (int c = 0; c < n; ++c) out_.push_back(storage_.data() + static_cast<std::size_t>(c * b));
+  }
+  ~ClockedAudio() { stop(); }
+  void start() {
+    running_ = true;
+    thread_ = std::thread([this] { loop(); });
+  }
+  void stop() {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void loop() {
+    const int b = engine_.config().block_size;
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(b / static_cast<double>(engine_.config().sample_rate)));
+    auto deadline = Clock::now() + period;
+    while (running_.load(std::memory_order_relaxed)) {
+      {
+        audio::rt::AudioCallbackScope scope;
+        engine_.process(out_.data(), b);
+        rec_.push(out_.data(), b);
+      }
+      const auto now = Clock::now();
+      if (now > deadline) shared_.deadline_misses.fetch_add(1, std::memory_order_relaxed);
+      if (now > deadline + 10 * period) deadline = now;  // far behind (a stopped process): start again from now
+      std::this_thread::sleep_until(deadline);
+      deadline += period;
+    }
+  }
+  audio::Engine& engine_;
+  Recording& rec_;
+  osc::Shared& shared_;
+  std::vector<float> storage_;
+  std::vector<float*> out_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.patch.empty()) {
+    err << "versor run: a patch is needed (versor run PATCH --headless); a default piece comes later\n";
+    return 2;
+  }
+  if (!o.headless && !o.print_space) {
+    err << "versor run: only --headless is available in this build (the window comes with the picture)\n";
+    return 2;
+  }
+  if (o.audio != "device" && o.audio != "none") {
+    err << "versor run: --audio is device or none, not '" << o.audio << "'\n";
+    return 2;
+  }
+  osc::RenderQueue queue(1 << 15);
+  osc::Outbox outbox;
+  osc::Shared shared;
+  std::unique_ptr<osc::Session> session;
+  try {
+    session = std::make_unique<osc::Session>(osc::SessionOptions{.patch = o.patch}, queue, outbox, shared);
+  } catch (const std::exception& e) {
+    err << "versor run: " << o.patch << ": " << e.what() << "\n";
+    return 1;
+  }
+  if (o.print_space) {
+    out << osc::markdown(*session->space(), session->scene());
+    return 0;
+  }
+  audio::Engine& engine = session->engine();
+  const int rate = static_cast<int>(engine.config().sample_rate), block = engine.config().block_size;
+  osc::Dispatcher dispatcher(engine, 1, queue, outbox, shared, osc::AudioClock::live(rate));
+  dispatcher.set_space(session->space());
+  session->on_space = [&](std::shared_ptr<const osc::AddressSpace> s) { dispatcher.set_space(std::move(s)); };
+  std::mutex log_mutex;
+  const bool tty = isatty(STDERR_FILENO) && !o.quiet;
+  session->log = [&](const std::string& line) {
+    std::lock_guard lock(log_mutex);
+    err << (tty ? "\r\033[K" : "") << "versor run: " << line << "\n" << std::flush;
+  };
+
+  std::unique_ptr<osc::Server> server;
+  try {
+    server = std::make_unique<osc::Server>(
+        osc::ServerOptions{.bind = o.osc_bind, .port = o.osc_port, .allow = o.osc_allow}, dispatcher, outbox, shared);
+  } catch (const std::exception& e) {
+    err << "versor run: " << e.what() << "\n";
+    return 1;
+  }
+
+  Recording recording(engine.output_channels(), rate, o.record);
+  std::unique_ptr<ClockedAudio> clocked;
+  std::unique_ptr<audio::DeviceStream> device;
+  const auto& po = session->scene().patch().output;
+  const std::string device_name = o.device.empty() ? po.device : o.device;
+  const std::string host_api = o.host_api.empty() ? po.host_api : o.host_api;
+  std::unique_ptr<audio::Recorder> device_recorder;  // a device stream takes its recorder when it opens
+  if (o.audio == "device") {
+    try {
+      if (!o.record.empty()) {
+        device_recorder = std::make_unique<audio::Recorder>(o.record, engine.output_channels(), rate);
+        device_recorder->start();
+      }
+      device = std::make_unique<audio::DeviceStream>(engine, device_name, host_api, device_recorder.get());
+    } catch (const std::exception& e) {
+      err << "versor run: audio: " << e.what() << "\n(use --audio none to run without sound hardware)\n";
+      return 1;
+    }
+    session->record_start = [](const std::string&) {
+      return std::string("recording from OSC needs --audio none in this build (or --record FILE at the start)");
+    };
+    session->record_stop = [] { return std::string("recording from OSC needs --audio none in this build"); };
+  } else {
+    if (!o.record.empty()) {
+      if (const std::string r = recording.start(""); !r.empty()) {
+        err << "versor run: " << r << "\n";
+        return 1;
+      }
+    }
+    clocked = std::make_unique<ClockedAudio>(engine, recording, shared);
+    session->record_start = [&](const std::string& p) { return recording.start(p); };
+    session->record_stop = [&] { return recording.stop(); };
+  }
+
+  stop_flag = false;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  std::atomic<bool> rendering{true};
+  std::thread render([&] {
+    std::int64_t k = 0;
+    while (rendering.load(std::memory_order_relaxed)) {
+      const std::int64_t start = session->next_start();
+      const std::int64_t now = engine.now();
+      if (now + block >= start) {  // a frame is stepped one block before its first sample is rendered
+        session->frame(session->frame_end(k++));
+        continue;
+      }
+      const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
+      std::this_thread::sleep_for(std::min<std::chrono::microseconds>(wait, std::chrono::milliseconds(2)));
+    }
+  });
+  server->start();
+  if (clocked) clocked->start();
+  if (device) device->start();
+
+  {
+    std::lock_guard lock(log_mutex);
+    out << "versor run: " << o.patch << " — OSC on udp+tcp " << o.osc_bind << ":" << server->port()
+        << (o.osc_bind == "127.0.0.1" ? " (this machine only: --osc-bind 0.0.0.0 for others)" : "")
+        << (o.osc_allow.empty() ? "" : ", allowed clients only") << "; audio "
+        << (device ? "on " + device->device().name : std::string("none (clocked)")) << ", " << rate << " Hz, blocks of "
+        << block << ", " << engine.output_channels() << " channels"
+        << (o.record.empty() ? "" : "; recording to " + o.record) << "\n"
+        << std::flush;
+  }
+
+  auto last = Clock::now();
+  std::uint64_t last_received = 0;
+  while (!stop_flag.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (tty && Clock::now() - last >= std::chrono::milliseconds(500)) {
+      const double s = std::chrono::duration<double>(Clock::now() - last).count();
+      last = Clock::now();
+      const auto received = dispatcher.counters().received.load();
+      char line[256];
+      std::snprintf(line, sizeof line, "\r\033[K  DSP %4.1f%%  voices %d  clients %d  msgs/s %.0f  rejected %llu%s",
+                    100.0 * shared.average_load.load(), engine.active_voices(), shared.clients.load(),
+                    static_cast<double>(received - last_received) / s,
+                    static_cast<unsigned long long>(dispatcher.counters().rejected.load()),
+                    recording.path().empty() ? "" : "  ● rec");
+      last_received = received;
+      std::lock_guard lock(log_mutex);
+      err << line << std::flush;
+    }
+  }
+  if (tty) err << "\n";
+  // stop in reverse: no more OSC, the voices released, the audio run out, the file closed
+  server->stop();
+  rendering = false;
+  render.join();
+  session->stop(engine.now());
+  if (clocked) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the releases heard in the recording
+    (void)recording.stop();
+    clocked->stop();
+  }
+  if (device) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    device->stop();
+  }
+  if (device_recorder) device_recorder->stop();
+  (void)recording.stop(false);
+  out << "versor run: stopped — " << dispatcher.counters().received.load() << " messages received, "
+      << dispatcher.counters().rejected.load() << " rejected, " << dispatcher.counters().late.load() << " late, "
+      << shared.deadline_misses.load() << " deadline misses" << (recording.lost() ? ", recording lost frames" : "")
+      << "\n";
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  return 0;
+}
+
+}  // namespace versor::app

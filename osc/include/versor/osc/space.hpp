@@ -1,0 +1,122 @@
+// The address space: one tree of OSC addresses built from a loaded Scene, each node with the types it
+// takes, its ranges, unit, description, and a way to read its current value from the Scene. Rebuilt
+// after every reload with a new version number, so that a command validated against an older tree is
+// recognised (and refused as stale) after the swap. docs/osc.md is generated from the tree of a known
+// patch (tests/osc check it).
+//
+// The scheme (docs/osc.md): /scene/<entity>/{pose,position,orientation,twist,spin,move,boost} by
+// components, and every parameter <entity>.<a>.<b> of the Scene's ParamTable at /scene/<entity>/<a>/<b>;
+// /voice/<voice>/<parameter>; /output/gain_db; /mapping/<k>/{in,out,curve,exponent,clamp,smooth,from,to};
+// /entity/{new,remove}; /patch/{reload,load}; /record/{start,stop}; /transport/{play,stop,seek}; and the
+// server's own /status, /sync, /notify, /get.
+//
+//     auto space = versor::osc::build_space(scene, sound.ids(), 1);
+//     const versor::osc::Node* n = space.find("/voice/tone/frequency");
+//     auto value = space.read(*n, scene);      // {440}
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+#include <versor/scene/scene.hpp>
+
+namespace versor::osc {
+
+enum class Action : std::uint8_t {
+  param,  // a parameter of the Scene's ParamTable
+  pose,
+  position,
+  orientation,
+  twist,
+  spin,
+  move,
+  boost,  // an entity's placement and generators
+  mapping_in,
+  mapping_out,
+  mapping_curve,
+  mapping_exponent,
+  mapping_clamp,
+  mapping_smooth,
+  mapping_from,
+  mapping_to,
+  entity_new,
+  entity_remove,
+  patch_reload,
+  patch_load,
+  record_start,
+  record_stop,
+  transport_play,
+  transport_stop,
+  transport_seek,
+  status,
+  sync,
+  notify,
+  get
+};
+
+enum class Access : std::uint8_t { read = 1, write = 2, read_write = 3 };
+
+struct Node {
+  std::string address;
+  // The argument lists it accepts, by type tag: f a number (i h f d accepted), i an integer (i h, or an
+  // integral f d), T a truth (T F, or an integer 0/1), s a string (s S). "" takes no arguments.
+  std::vector<std::string> signatures;
+  std::string value_types;                        // what its value reads back as ("" when it has none)
+  std::vector<std::pair<double, double>> ranges;  // per numeric argument of the longest signature
+  std::string unit, description;
+  Action action = Action::param;
+  Access access = Access::read_write;
+  int index = -1;  // the entity, parameter or mapping it acts on
+  int voice = -1;  // a voice's parameter: the voice, the engine's source id and parameter
+  std::uint32_t source = 0;
+  std::uint8_t audio_param = 0;  // audio::VoiceParam, or audio::SourceParam (≥ 200)
+  bool output_gain = false;      // the engine hears this value plus output.gain_db
+};
+
+// A node's current value: numbers (written with value_types' tags) and the text of an 's'.
+struct Value {
+  std::vector<double> numbers;
+  std::string text;
+};
+
+class AddressSpace {
+ public:
+  AddressSpace() = default;
+  AddressSpace(std::vector<Node> nodes, std::uint32_t version);
+
+  [[nodiscard]] std::uint32_t version() const noexcept { return version_; }
+  [[nodiscard]] const std::vector<Node>& nodes() const noexcept { return nodes_; }
+  [[nodiscard]] const Node& operator[](int i) const noexcept { return nodes_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] int size() const noexcept { return static_cast<int>(nodes_.size()); }
+  // The node at exactly this address (-1 when none).
+  [[nodiscard]] int find(std::string_view address) const;
+  // Every node an OSC address pattern matches (* ? [..] {..}, liblo's lo_pattern_match), in order.
+  void match(std::string_view pattern, std::vector<int>& out) const;
+  // The known address nearest to `address` (edit distance), for a /fail's hint.
+  [[nodiscard]] std::string nearest(std::string_view address) const;
+  // Its value now, read from the Scene the tree was built from (or one that adopted it).
+  [[nodiscard]] Value read(const Node& n, const scene::Scene& s) const;
+
+ private:
+  std::vector<Node> nodes_;
+  std::unordered_map<std::string, int> index_;
+  std::uint32_t version_ = 0;
+};
+
+// True when an address holds OSC pattern characters.
+[[nodiscard]] bool is_pattern(std::string_view address) noexcept;
+
+// The tree of `scene`; voice_ids[v] is voice v's source id in the audio engine (SceneSound::ids()).
+[[nodiscard]] AddressSpace build_space(const scene::Scene& scene, std::span<const std::uint32_t> voice_ids,
+                                       std::uint32_t version);
+
+// The tree as Markdown (one table: address, types, range, unit, access, value, description), the
+// generated part of docs/osc.md.
+[[nodiscard]] std::string markdown(const AddressSpace& space, const scene::Scene& scene);
+
+}  // namespace versor::osc

@@ -1,0 +1,308 @@
+// The dispatcher (dispatcher.hpp): decode, match, validate, queue.
+#include "versor/osc/dispatcher.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace versor::osc {
+namespace {
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// Does argument a fit the signature's tag?
+bool fits(char tag, const Arg& a) {
+  switch (tag) {
+    case 'f':
+      return a.is_number();
+    case 'i':
+      return a.type == 'i' || a.type == 'h' ||
+             ((a.type == 'f' || a.type == 'd') && std::isfinite(a.number) && a.number == std::round(a.number));
+    case 'T':
+      return a.type == 'T' || a.type == 'F' || ((a.type == 'i' || a.type == 'h') && (a.integer == 0 || a.integer == 1));
+    case 's':
+      return a.type == 's' || a.type == 'S';
+    default:
+      return false;
+  }
+}
+
+std::string expected(const Node& n) {
+  std::string s;
+  for (const auto& sig : n.signatures) s += (s.empty() ? "," : " or ,") + sig;
+  return s;
+}
+
+}  // namespace
+
+class Dispatcher::Decoding : public Sink {
+ public:
+  Decoding(Dispatcher& d, Peer from) : d_(d), from_(from) {}
+  void message(const Message& m) override { d_.message(m, from_); }
+  void fault(const Fault& f) override {
+    d_.counters_.received.fetch_add(1, std::memory_order_relaxed);
+    d_.reject(from_, f.address.empty() ? std::string_view("?") : f.address, f.reason, f.detail);
+  }
+
+ private:
+  Dispatcher& d_;
+  Peer from_;
+};
+
+Dispatcher::Dispatcher(audio::Engine& engine, int audio_queue, RenderQueue& render, Outbox& outbox, Shared& shared,
+                       AudioClock clock, Limits limits)
+    : engine_(engine),
+      audio_queue_(audio_queue),
+      render_(render),
+      outbox_(outbox),
+      shared_(shared),
+      clock_(clock),
+      limits_(limits),
+      lead_(2 * engine.config().block_size) {
+  space_ = std::make_shared<AddressSpace>();
+}
+
+Dispatcher::~Dispatcher() = default;
+
+void Dispatcher::set_space(std::shared_ptr<const AddressSpace> space) {
+  std::lock_guard lock(space_mutex_);
+  next_space_ = std::move(space);
+  space_changed_.store(true, std::memory_order_release);
+}
+
+bool Dispatcher::refresh_space() {
+  if (!space_changed_.load(std::memory_order_acquire)) return false;
+  std::lock_guard lock(space_mutex_);
+  space_ = std::move(next_space_);
+  space_changed_.store(false, std::memory_order_relaxed);
+  return true;
+}
+
+void Dispatcher::not_allowed() noexcept {
+  counters_.packets.fetch_add(1, std::memory_order_relaxed);
+  counters_.received.fetch_add(1, std::memory_order_relaxed);
+  counters_.rejected.fetch_add(1, std::memory_order_relaxed);
+  counters_.by_reason[static_cast<std::size_t>(Reason::not_allowed)].fetch_add(1, std::memory_order_relaxed);
+}
+
+void Dispatcher::fail(Outbox& out, Peer to, std::string_view address, Reason r, std::string_view detail) {
+  if (to < 0) return;
+  std::string text(reason_name(r));
+  text += ": ";
+  text += detail;
+  out.push({to, Writer("/fail").s(address).s(text).bytes(), false});
+}
+
+void Dispatcher::reject(Peer to, std::string_view address, Reason r, const std::string& detail) {
+  counters_.rejected.fetch_add(1, std::memory_order_relaxed);
+  counters_.by_reason[static_cast<std::size_t>(r)].fetch_add(1, std::memory_order_relaxed);
+  fail(outbox_, to, address, r, detail);
+}
+
+void Dispatcher::packet(std::span<const std::uint8_t> bytes, Peer from) {
+  refresh_space();
+  counters_.packets.fetch_add(1, std::memory_order_relaxed);
+  Decoding sink(*this, from);
+  decode(bytes, limits_, sink);
+}
+
+void Dispatcher::message(const Message& m, Peer from) {
+  counters_.received.fetch_add(1, std::memory_order_relaxed);
+  const AddressSpace& space = *space_;
+  Reason why = Reason::unknown_address;
+  std::string detail;
+  bool any = false;
+  if (is_pattern(m.address)) {
+    space.match(m.address, matches_);
+    if (matches_.empty()) detail = "the pattern " + std::string(m.address) + " matches no address";
+    bool first = true;
+    for (int i : matches_) {
+      Reason r;
+      std::string d;
+      if (apply(space[i], m, from, r, d)) {
+        any = true;
+      } else if (first) {
+        why = r, detail = std::move(d), first = false;
+      } else {
+        fail(outbox_, from, space[i].address, r, d);  // each node that refused, told (counted once below)
+      }
+    }
+  } else {
+    const int i = space.find(m.address);
+    if (i < 0) {
+      const std::string near = space.nearest(m.address);
+      detail = "no node at " + std::string(m.address) + (near.empty() ? "" : " (nearest: " + near + ")");
+    } else {
+      any = apply(space[i], m, from, why, detail);
+    }
+  }
+  if (any)
+    counters_.accepted.fetch_add(1, std::memory_order_relaxed);
+  else
+    reject(from, m.address, why, detail);
+}
+
+bool Dispatcher::apply(const Node& n, const Message& m, Peer from, Reason& why, std::string& detail) {
+  // the argument list: the first signature that fits
+  const std::string* sig = nullptr;
+  for (const auto& s : n.signatures) {
+    if (s.size() != m.args.size()) continue;
+    bool ok = true;
+    for (std::size_t k = 0; k < s.size() && ok; ++k) ok = fits(s[k], m.args[k]);
+    if (ok) {
+      sig = &s;
+      break;
+    }
+  }
+  if (!sig) {
+    why = Reason::wrong_types;
+    detail = n.signatures.empty() ? n.address + " is read only (ask /get " + n.address + ")"
+                                  : n.address + " expects " + expected(n) + ", got ," + std::string(m.types);
+    return false;
+  }
+  Command c;
+  c.kind = n.action;
+  c.index = n.index;
+  c.peer = from;
+  c.address = n.address;
+  c.version = space_->version();
+  int numeric = 0;
+  for (std::size_t k = 0; k < sig->size(); ++k) {
+    const Arg& a = m.args[k];
+    if ((*sig)[k] == 's') {
+      c.strings.emplace_back(a.text);
+      continue;
+    }
+    if (!std::isfinite(a.number)) {
+      why = Reason::not_finite;
+      detail =
+          "argument " + std::to_string(k) + " of " + n.address + " is " + (std::isnan(a.number) ? "NaN" : "infinite");
+      return false;
+    }
+    if (static_cast<std::size_t>(numeric) < n.ranges.size()) {
+      const auto [lo, hi] = n.ranges[static_cast<std::size_t>(numeric)];
+      if (a.number < lo || a.number > hi) {
+        why = Reason::out_of_range;
+        detail = "argument " + std::to_string(k) + " of " + n.address + " is " + number_text(a.number) + ", outside [" +
+                 number_text(lo) + ", " + number_text(hi) + "]" + (n.unit.empty() ? "" : " " + n.unit);
+        return false;
+      }
+    }
+    if (numeric < static_cast<int>(c.v.size())) c.v[static_cast<std::size_t>(numeric)] = a.number;
+    ++numeric;
+  }
+  c.count = numeric;
+
+  // when: a timetag becomes a sample of the audio clock; one already past is late (next block's start)
+  const std::int64_t now = engine_.now();
+  std::int64_t at = -1;
+  if (m.time != immediately && m.time != 0 && clock_.ready()) {
+    at = clock_.sample(m.time);
+    if (at < now) {
+      counters_.late.fetch_add(1, std::memory_order_relaxed);
+      at = -1;
+    }
+  }
+  c.time = at;
+
+  switch (n.action) {
+    case Action::status:
+      status_reply(from);
+      return true;
+    case Action::notify: {
+      const bool on = c.v[0] != 0;
+      const int port = c.count > 1 ? static_cast<int>(c.v[1]) : 0;
+      if (!on_notify || !on_notify(from, on, port)) {
+        why = Reason::refused;
+        detail = "no state stream in this server";
+        return false;
+      }
+      if (from >= 0) outbox_.push({from, Writer("/done").s("/notify").bytes(), false});
+      return true;
+    }
+    case Action::transport_play:
+    case Action::transport_stop:
+    case Action::transport_seek:
+      why = Reason::refused;
+      detail = "no score is loaded (the transport comes with scores)";
+      return false;
+    case Action::get: {
+      const int i = space_->find(c.strings[0]);
+      if (i < 0) {
+        why = Reason::unknown_address;
+        const std::string near = space_->nearest(c.strings[0]);
+        detail = "no node at " + c.strings[0] + (near.empty() ? "" : " (nearest: " + near + ")");
+        return false;
+      }
+      c.index = i;
+      break;
+    }
+    case Action::sync:
+      // every engine command queued before it is applied by the end of the next block
+      c.horizon = now + engine_.config().block_size;
+      break;
+    case Action::param:
+      if (n.voice >= 0) {
+        // straight to the engine at its sample; the render thread records it (SceneSound::sent)
+        float value = static_cast<float>(c.v[0]);
+        if (n.output_gain) value = static_cast<float>(c.v[0] + shared_.output_gain_db.load(std::memory_order_relaxed));
+        audio::Command ac;
+        if (n.audio_param == static_cast<std::uint8_t>(audio::SourceParam::spread))
+          ac = audio::Command::set_spread(n.source, 0, value);
+        else if (n.audio_param == static_cast<std::uint8_t>(audio::SourceParam::directivity))
+          ac = audio::Command::set_directivity(n.source, 0, value);
+        else
+          ac = audio::Command::set(n.source, 0, static_cast<audio::VoiceParam>(n.audio_param), value);
+        if (at >= 0) {
+          ac.time = at;
+          heap_.push({at, seq_++, ac});
+        } else if (!engine_.command_queue(audio_queue_).try_enqueue(ac)) {
+          why = Reason::queue_full;
+          detail = "the audio engine's command queue is full";
+          return false;
+        }
+        c.voice = n.voice;
+        c.audio_param = n.audio_param;
+        c.sent = value;
+        c.sent_to_audio = true;
+      }
+      break;
+    default:
+      break;
+  }
+  if (!render_.try_push(std::move(c))) {
+    why = Reason::queue_full;
+    detail = "the render thread's queue is full";
+    return false;
+  }
+  return true;
+}
+
+std::int64_t Dispatcher::pump(std::int64_t now) {
+  refresh_space();
+  auto& q = engine_.command_queue(audio_queue_);
+  while (!heap_.empty() && heap_.top().time < now + lead_) {
+    if (!q.try_enqueue(heap_.top().command)) return 0;  // full: again at the next wake-up
+    heap_.pop();
+  }
+  return heap_.empty() ? -1 : heap_.top().time - lead_ - now;
+}
+
+void Dispatcher::status_reply(Peer to) {
+  if (to < 0) return;
+  const float peak = shared_.peak_load.exchange(0.0f, std::memory_order_relaxed);
+  Writer w("/status.reply");
+  w.i(shared_.voices.load()).i(shared_.entities.load());
+  w.f(100.0f * shared_.average_load.load()).f(100.0f * peak);
+  w.h(static_cast<std::int64_t>(shared_.deadline_misses.load())).h(static_cast<std::int64_t>(shared_.xruns.load()));
+  w.d(engine_.config().sample_rate);
+  w.h(static_cast<std::int64_t>(counters_.received.load())).h(static_cast<std::int64_t>(counters_.rejected.load()));
+  w.h(static_cast<std::int64_t>(counters_.late.load()));
+  w.i(shared_.clients.load()).i(static_cast<std::int32_t>(space_->version()));
+  outbox_.push({to, w.bytes(), false});
+}
+
+}  // namespace versor::osc
