@@ -130,6 +130,21 @@ struct Walker {
                                    std::to_string(limits.max_address) + " bytes");
       return;
     }
+    // the type tags, checked here so that an unknown one is named as such (liblo calls it a bad argument)
+    const std::size_t tags_at = (address.size() + 4) & ~std::size_t{3};
+    if (tags_at < n && p[tags_at] == ',') {
+      const void* tags_end = std::memchr(p + tags_at, 0, n - tags_at);
+      const std::size_t count =
+          tags_end ? static_cast<std::size_t>(static_cast<const std::uint8_t*>(tags_end) - p) - tags_at : 0;
+      for (std::size_t k = 1; k < count; ++k)
+        if (!std::strchr("ifsbhdtTFNIcmS", p[tags_at + k])) {
+          fault(Reason::type_tags,
+                std::string("type tag ") + std::to_string(k) + " is '" + static_cast<char>(p[tags_at + k]) +
+                    "', not an OSC 1.0/1.1 type (i f s b h d t T F N I c m S)",
+                address);
+          return;
+        }
+    }
     copy.assign(p, p + n);
     int result = 0;
     std::unique_ptr<std::remove_pointer_t<lo_message>, decltype(&lo_message_free)> m(
