@@ -2,8 +2,11 @@
 // device's callback, or the clocked thread here) — started, watched, and stopped in reverse order.
 #include "run.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -114,9 +117,15 @@ class ClockedAudio {
     running_ = false;
     if (thread_.joinable()) thread_.join();
   }
+  [[nodiscard]] bool realtime() const noexcept { return realtime_.load(); }
 
  private:
   void loop() {
+    // real-time priority where the system grants it (as JACK's and PortAudio's callbacks have): a busy
+    // machine then delays the OSC and render threads, not the audio
+    sched_param sp{};
+    sp.sched_priority = std::max(1, sched_get_priority_max(SCHED_FIFO) - 10);
+    realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
     const int b = engine_.config().block_size;
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(b / static_cast<double>(engine_.config().sample_rate)));
@@ -137,6 +146,7 @@ class ClockedAudio {
   audio::Engine& engine_;
   Recording& rec_;
   osc::Shared& shared_;
+  std::atomic<bool> realtime_{false};
   std::vector<float> storage_;
   std::vector<float*> out_;
   std::atomic<bool> running_{false};
