@@ -1,6 +1,8 @@
 // The dispatcher (dispatcher.hpp): decode, match, validate, queue.
 #include "versor/osc/dispatcher.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -133,7 +135,14 @@ void Dispatcher::message(const Message& m, Peer from) {
   } else {
     const int i = space.find(m.address);
     if (i < 0) {
-      const std::string near = space.nearest(m.address);
+      // the nearest address costs an edit distance to every node: at most 200 a second (a flood of unknown
+      // addresses then costs what any refusal costs)
+      const auto t = std::chrono::steady_clock::now();
+      hints_ = std::min(50.0, hints_ + 200.0 * std::chrono::duration<double>(t - hint_time_).count());
+      hint_time_ = t;
+      const bool hint = hints_ >= 1;
+      if (hint) hints_ -= 1;
+      const std::string near = hint ? space.nearest(m.address) : std::string();
       detail = "no node at " + std::string(m.address) + (near.empty() ? "" : " (nearest: " + near + ")");
     } else {
       any = apply(space[i], m, from, why, detail);

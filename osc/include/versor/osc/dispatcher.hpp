@@ -14,6 +14,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -96,6 +97,8 @@ class Dispatcher {
   std::uint64_t seq_ = 0;
   std::priority_queue<Timed, std::vector<Timed>, std::greater<Timed>> heap_;
   std::vector<int> matches_;
+  double hints_ = 50;  // nearest-address hints left (a token bucket)
+  std::chrono::steady_clock::time_point hint_time_{};
 
   std::mutex space_mutex_;
   std::shared_ptr<const AddressSpace> next_space_;
