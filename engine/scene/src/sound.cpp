@@ -92,6 +92,7 @@ SceneSound::SceneSound(audio::Engine& engine, int queue, double crossfade)
     : engine_(engine), queue_(queue), crossfade_(std::min(crossfade, 0.05)) {
   const int n = engine.config().max_sources;
   sent_.assign(static_cast<std::size_t>(n), Sent{});
+  gain_shift_.assign(static_cast<std::size_t>(n), 0.0f);
   free_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) free_[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(i);
   free_count_ = free_.size();
@@ -155,7 +156,7 @@ void SceneSound::voice_on(const VoiceState& v, std::uint32_t id, std::int64_t t,
   sp.directivity = v.directivity;
   sp.air_absorption = v.air_absorption;
   send(audio::Command::voice_on(id, t, p, engine_vec(v.position), sp));
-  sent_[id] = {v.fm_ratio, v.fm_index, v.glide, v.spread, v.directivity};
+  sent_[id] = {v.frequency, v.gain_db, v.fm_ratio, v.fm_index, v.glide, v.spread, v.directivity};
 }
 
 void SceneSound::start(const Scene& scene, std::int64_t t) {
@@ -166,6 +167,7 @@ void SceneSound::start(const Scene& scene, std::int64_t t) {
   }
   fields_.clear();
   for (const FieldState& f : scene.fields()) fields_.push_back(open_field(f));
+  frame_start_ = t;
   publish(scene, t);
 }
 
@@ -190,36 +192,20 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
   f.time = t;
   f.count = 0;
   const auto voices = scene.voices();
-  for (std::size_t i = 0; i < voices.size() && i < ids_.size(); ++i) {
+  const std::size_t n = std::min({voices.size(), ids_.size(), f.sources.size()});
+  for (std::size_t i = 0; i < n; ++i) {
     const VoiceState& v = voices[i];
-    const std::uint32_t id = ids_[i];
-    if (f.count < static_cast<int>(f.sources.size())) {
-      audio::SourceState& s = f.sources[static_cast<std::size_t>(f.count++)];
-      s.id = id;
-      s.position = engine_vec(v.position);
-      s.velocity = engine_vec(v.velocity);
-      s.orientation = audio::Rot(static_cast<float>(v.orientation[0]), static_cast<float>(v.orientation[1]),
-                                 static_cast<float>(v.orientation[2]), static_cast<float>(v.orientation[3]));
-      s.frequency = v.frequency;
-      s.gain_db = v.gain_db;
-    }
-    Sent& was = sent_[id];
-    const auto update = [&](float& last, float now, auto&& command) {
-      if (last == now) return;
-      if (send(command(now)))
-        last = now;
-      else
-        ok = false;
-    };
-    update(was.fm_ratio, v.fm_ratio,
-           [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::fm_ratio, x); });
-    update(was.fm_index, v.fm_index,
-           [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::fm_index, x); });
-    update(was.glide, v.glide, [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::glide, x); });
-    update(was.spread, v.spread, [&](float x) { return audio::Command::set_spread(id, t, x); });
-    update(was.directivity, v.directivity, [&](float x) { return audio::Command::set_directivity(id, t, x); });
+    audio::SourceState& s = f.sources[f.count++];
+    s.id = ids_[i];
+    s.position = engine_vec(v.position);
+    s.velocity = engine_vec(v.velocity);
+    s.orientation = audio::Rot(static_cast<float>(v.orientation[0]), static_cast<float>(v.orientation[1]),
+                               static_cast<float>(v.orientation[2]), static_cast<float>(v.orientation[3]));
+    // frequency and gain stay NaN in the snapshot ("as is"): they go as commands, at their sample
+    gain_shift_[i] = 0;
   }
-  // Sound fields: each its versor and gain at t; one that moves the voices maps their directions too.
+  // Sound fields: each its versor and gain at t; one that moves the voices maps their directions too, and
+  // shifts their gains by the map's weight (sent with the voice's gain below).
   const auto fields = scene.fields();
   for (std::size_t i = 0; i < fields.size() && i < fields_.size(); ++i) {
     const FieldState& fs = fields[i];
@@ -228,8 +214,8 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
     if (!fs.moves_voices) continue;
     const audio::Lorentz l = audio::lorentz_of(v);
     const auto weight = static_cast<audio::hoa::Weight>(fs.weight);
-    for (int k = 0; k < f.count; ++k) {
-      audio::SourceState& s = f.sources[static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < n; ++k) {
+      audio::SourceState& s = f.sources[k];
       const float d = ga::norm(s.position);
       if (!(d > 0)) continue;
       const audio::Vec a = audio::engine_to_adm((1.0f / d) * s.position);
@@ -238,12 +224,64 @@ bool SceneSound::publish(const Scene& scene, std::int64_t t) {
       const double scale = audio::map_direction(l, u, g);
       s.position = d * audio::adm_to_engine(
                            audio::Vec(static_cast<float>(g[0]), static_cast<float>(g[1]), static_cast<float>(g[2])));
-      const double w = audio::hoa::weight_of(weight, scale, fields_[i]->order());
-      if (!std::isnan(s.gain_db)) s.gain_db += static_cast<float>(20 * std::log10(w));
+      gain_shift_[k] += static_cast<float>(20 * std::log10(audio::hoa::weight_of(weight, scale, fields_[i]->order())));
     }
   }
+  for (std::size_t i = 0; i < voices.size() && i < ids_.size(); ++i) {
+    const VoiceState& v = voices[i];
+    const std::uint32_t id = ids_[i];
+    Sent& was = sent_[id];
+    const auto update = [&](float& last, float now, auto&& command) {
+      if (last == now) return;
+      if (send(command(now)))
+        last = now;
+      else
+        ok = false;
+    };
+    const std::int64_t t0 = frame_start_;
+    const float gain_db = i < n ? v.gain_db + gain_shift_[i] : v.gain_db;
+    update(was.frequency, v.frequency,
+           [&](float x) { return audio::Command::set(id, t0, audio::VoiceParam::frequency, x); });
+    update(was.gain_db, gain_db, [&](float x) { return audio::Command::set(id, t0, audio::VoiceParam::gain_db, x); });
+    update(was.fm_ratio, v.fm_ratio,
+           [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::fm_ratio, x); });
+    update(was.fm_index, v.fm_index,
+           [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::fm_index, x); });
+    update(was.glide, v.glide, [&](float x) { return audio::Command::set(id, t, audio::VoiceParam::glide, x); });
+    update(was.spread, v.spread, [&](float x) { return audio::Command::set_spread(id, t, x); });
+    update(was.directivity, v.directivity, [&](float x) { return audio::Command::set_directivity(id, t, x); });
+  }
   engine_.snapshots().publish();
+  frame_start_ = t;
   return ok;
+}
+
+void SceneSound::sent(int voice, audio::VoiceParam p, float value) noexcept {
+  if (voice < 0 || static_cast<std::size_t>(voice) >= ids_.size()) return;
+  Sent& s = sent_[ids_[static_cast<std::size_t>(voice)]];
+  switch (p) {
+    case audio::VoiceParam::frequency:
+      s.frequency = value;
+      break;
+    case audio::VoiceParam::gain_db:
+      s.gain_db = value;
+      break;
+    case audio::VoiceParam::fm_index:
+      s.fm_index = value;
+      break;
+    case audio::VoiceParam::fm_ratio:
+      s.fm_ratio = value;
+      break;
+    case audio::VoiceParam::glide:
+      s.glide = value;
+      break;
+  }
+}
+
+void SceneSound::sent(int voice, audio::SourceParam p, float value) noexcept {
+  if (voice < 0 || static_cast<std::size_t>(voice) >= ids_.size()) return;
+  Sent& s = sent_[ids_[static_cast<std::size_t>(voice)]];
+  (p == audio::SourceParam::spread ? s.spread : s.directivity) = value;
 }
 
 void SceneSound::switch_to(const Scene& from, const Scene& to, std::int64_t t) {
