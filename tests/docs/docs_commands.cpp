@@ -221,8 +221,9 @@ int main(int argc, char** argv) {
         std::ofstream deep(dir / "deep.vs", std::ios::binary);
         deep << std::string(100000, '(') << '1' << std::string(100000, ')') << '\n';
       }
-      const std::string shell = "cd '" + dir.string() + "' && PATH='" + bin.string() + "':\"$PATH\" " + c.text +
-                                " >stdout.txt 2>stderr.txt </dev/null";
+      // at most a minute each: a server shown on a page would otherwise hold the test forever
+      const std::string shell = "cd '" + dir.string() + "' && PATH='" + bin.string() + "':\"$PATH\" timeout -k 5 60 " +
+                                c.text + " >stdout.txt 2>stderr.txt </dev/null";
       const int status = std::system(shell.c_str());
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
       ++run;
@@ -231,7 +232,9 @@ int main(int argc, char** argv) {
       const bool error_expected =
           c.stated && (starts_with(c.expected, "error:") || c.expected.find("\nerror:") != std::string::npos);
       std::string why;
-      if (error_expected && code == 0)
+      if (code == 124 || code == 137)
+        why = "the command did not finish within 60 s (a server? mark its block <!-- not run: why -->)";
+      else if (error_expected && code == 0)
         why = "the page shows an error, the command exits 0";
       else if (!error_expected && code != 0)
         why = "the command exits " + std::to_string(code);
