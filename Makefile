@@ -10,7 +10,8 @@ PACKAGES := g++ cmake ninja-build pkg-config \
   portaudio19-dev liblo-dev liblo-tools librtmidi-dev libglfw3-dev libegl-dev libepoxy-dev libglm-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libsndfile1-dev libmysofa-dev libfftw3-dev \
   libreaderwriterqueue-dev libtomlplusplus-dev libcli11-dev libpng-dev \
-  jackd2 xvfb ffmpeg sox python3-liblo clang-14 supercollider-server
+  jackd2 xvfb ffmpeg sox python3-liblo clang-14 supercollider-server \
+  libfreetype-dev fonts-dejavu-core libegl1 libegl-mesa0 libgl1-mesa-dri
 
 .PHONY: all deps configure build test bench demo tour clean
 

@@ -20,6 +20,12 @@ if(TARGET versor::scene)
   target_link_libraries(versor PRIVATE versor::scene)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_SCENE=1)
 endif()
+# `versor render --still`: the picture (render/), when it is built with the Scene.
+if(TARGET versor::render AND TARGET versor::scene)
+  target_sources(versor PRIVATE src/still.cpp)
+  target_link_libraries(versor PRIVATE versor::render)
+  target_compile_definitions(versor PRIVATE VERSOR_HAVE_RENDER=1)
+endif()
 
 if(VERSOR_BUILD_TESTS)
   # This directory is added before the top level's enable_testing(): enable it here, or ctest never

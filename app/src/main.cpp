@@ -13,6 +13,9 @@
 #ifdef VERSOR_HAVE_SCENE
 #include "patch_commands.hpp"
 #endif
+#ifdef VERSOR_HAVE_RENDER
+#include "still.hpp"
+#endif
 #include "table.hpp"
 #endif
 #include "tour.hpp"
@@ -78,6 +81,11 @@ int main(int argc, char** argv) {
   render->add_option("--out", render_options.out, "the output folder, or a .wav/.flac file (default out)");
   render->add_flag("--audio-only", render_options.audio_only, "only the sound");
   render->add_flag("--quiet", render_options.quiet, "no progress bar");
+#ifdef VERSOR_HAVE_RENDER
+  versor::app::StillOptions still_options;
+  render->add_option("--still", still_options.time, "one picture at this time (s), to --out FILE.png");
+  render->add_option("--size", still_options.size, "the picture's WxH (default: the patch's [render] size)");
+#endif
 #endif
 
   CLI11_PARSE(app, argc, argv);
@@ -96,6 +104,13 @@ int main(int argc, char** argv) {
 #endif
 #ifdef VERSOR_HAVE_SCENE
   if (*check) return versor::app::run_check(check_options, std::cout, std::cerr);
+#ifdef VERSOR_HAVE_RENDER
+  if (*render && render->count("--still")) {
+    still_options.patch = render_options.patch;
+    still_options.out = render->count("--out") ? render_options.out : "";
+    return versor::app::run_still(still_options, std::cout, std::cerr);
+  }
+#endif
   if (*render) return versor::app::run_render(render_options, std::cout, std::cerr);
 #endif
   return 0;

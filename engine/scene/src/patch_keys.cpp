@@ -476,6 +476,13 @@ const std::array entity_keys{
         .fallback = "true",
         .description = "whether it is drawn at all",
         .example = "visible = false"},
+    Key{.name = "trail",
+        .type = KeyType::number,
+        .fallback = "0",
+        .range = between(0, 600),
+        .unit = "s",
+        .description = "how long a path it leaves behind in the picture (0: none)",
+        .example = "trail = 2"},
 };
 
 const std::array twist_keys{

@@ -200,6 +200,7 @@ void read_entity_keys(TableReader& r, EntitySpec& e) {
   r.number("alpha", e.alpha);
   r.number("line_width", e.line_width);
   r.boolean("visible", e.visible);
+  r.number("trail", e.trail);
 }
 
 constexpr std::array<std::string_view, 6> kind_names{"frame", "element", "chain", "fluid", "hyper_fluid", "mesh"};

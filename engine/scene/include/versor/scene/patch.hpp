@@ -143,6 +143,7 @@ struct EntitySpec {
   std::array<Given<double>, 3> color{};
   Number alpha, line_width;
   bool visible = true;
+  Number trail;  // s of path left behind in the picture (0: none)
 };
 
 // --- voices ----------------------------------------------------------------------------------------

@@ -1,0 +1,13 @@
+# Tests of render/: the element layer against the garden (no GL), and offscreen pictures (EGL): each
+# element's pixels against an independent projection, dashes, the camera's motion, byte-identical frames.
+if(NOT TARGET versor::render)
+  return()
+endif()
+file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET versor::scene)
+  list(FILTER render_test_sources EXCLUDE REGEX "still_test.cpp$")
+endif()
+add_executable(render_tests ${render_test_sources})
+target_link_libraries(render_tests PRIVATE versor::render GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
