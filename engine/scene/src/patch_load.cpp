@@ -8,12 +8,16 @@
 // inline table such as twist or damping included) is replaced whole.
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
 #include <tuple>
 #include <versor/runtime/error.hpp>
+#include <versor/runtime/evaluator.hpp>
 
 #include "patch_keys.hpp"
 #include "patch_read.hpp"
@@ -201,6 +205,78 @@ void read_entity_keys(TableReader& r, EntitySpec& e) {
   r.number("line_width", e.line_width);
   r.boolean("visible", e.visible);
   r.number("trail", e.trail);
+  r.integer("members", e.members);
+  r.interval("family", e.family);
+}
+
+// --- families: one [[entity]] made `members` times --------------------------------------------------
+
+// `lambda` (a whole identifier) in the text replaced by (value).
+void substitute(std::string& text, double value) {
+  constexpr std::string_view word = "lambda";
+  const auto part = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; };
+  char number[40];
+  std::snprintf(number, sizeof number, "(%.17g)", value);
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at)) {
+    const std::size_t end = at + word.size();
+    if ((at > 0 && (part(text[at - 1]) || text[at - 1] == '.')) || (end < text.size() && part(text[end]))) {
+      at = end;
+      continue;
+    }
+    text.replace(at, word.size(), number);
+    at += std::strlen(number);
+  }
+}
+void substitute(Expr& e, double v) {
+  if (!e.empty()) substitute(e.text, v);
+}
+void substitute(Given<double>& g, double v) { substitute(g.expr, v); }
+void substitute(Triple& t, double v) {
+  for (auto& g : t) substitute(g, v);
+}
+
+// The members of a family, each with its own name and value of lambda in every expression it holds.
+std::vector<EntitySpec> members_of(const EntitySpec& e) {
+  std::vector<EntitySpec> out;
+  const int n = e.members;
+  // an end written as an expression (`2 * pi`) is a constant: evaluated here, once
+  const auto end = [](const Number& x) {
+    if (x.expr.empty()) return x.value;
+    runtime::Session session;
+    const auto v = session.run(x.expr.text);
+    return v && v->is_scalar() ? v->get(0) : x.value;
+  };
+  const double lo = end(e.family[0]), hi = end(e.family[1]);
+  for (int k = 0; k < n; ++k) {
+    EntitySpec m = e;
+    m.members = 1;
+    m.name = e.name + "_" + std::to_string(k);
+    const double v = n > 1 ? lo + (hi - lo) * k / (n - 1) : lo;
+    substitute(m.element, v);
+    substitute(m.target, v);
+    substitute(m.position, v);
+    substitute(m.axis, v);
+    substitute(m.angle, v);
+    substitute(m.size, v);
+    for (auto& c : m.color) substitute(c, v);
+    substitute(m.alpha, v);
+    substitute(m.line_width, v);
+    auto& g = m.generators;
+    substitute(g.twist.axis, v);
+    substitute(g.twist.through, v);
+    substitute(g.twist.speed, v);
+    substitute(g.twist.pitch, v);
+    substitute(g.twist.line, v);
+    substitute(g.spin.axis, v);
+    substitute(g.spin.speed, v);
+    substitute(g.spin.generator, v);
+    substitute(g.move, v);
+    substitute(g.boost, v);
+    substitute(g.scale, v);
+    for (auto& f : g.keyframes) substitute(f.twist, v);
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 constexpr std::array<std::string_view, 6> kind_names{"frame", "element", "chain", "fluid", "hyper_fluid", "mesh"};
@@ -477,7 +553,14 @@ void read_top_keys(TableReader& r, Patch& p, Layers& layers) {
   if (t && !r.defaults()) layers.render.push_back(t);
   t = r.table("listener");
   if (t && !r.defaults()) layers.listener.push_back(t);
-  for (const toml::table* e : r.tables("entity")) p.entities.push_back(read_entity(c, *e));
+  for (const toml::table* e : r.tables("entity")) {
+    EntitySpec spec = read_entity(c, *e);
+    if (spec.members <= 1) {
+      p.entities.push_back(std::move(spec));
+      continue;
+    }
+    for (auto& m : members_of(spec)) p.entities.push_back(std::move(m));
+  }
   for (const toml::table* v : r.tables("voice")) p.voices.push_back(read_voice(c, *v));
   for (const toml::table* m : r.tables("mapping")) p.mappings.push_back(read_mapping(c, *m));
   t = r.table("osc");

@@ -144,6 +144,10 @@ struct EntitySpec {
   Number alpha, line_width;
   bool visible = true;
   Number trail;  // s of path left behind in the picture (0: none)
+  // a family: the entity is made `members` times (name_0 …), `lambda` in its expressions taking the
+  // values lo + k (hi − lo)/(members − 1) of `family` (the loader expands it; Scene::build sees members)
+  int members = 1;
+  std::array<Number, 2> family{};
 };
 
 // --- voices ----------------------------------------------------------------------------------------
