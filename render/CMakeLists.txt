@@ -1,10 +1,9 @@
 # render/: the picture (docs/render.md). versor::render holds the element layer (CGA elements to draw
 # lists: no GL), the camera (a sim::Frame), the GL 3.3 layer, offscreen EGL frames and PNG files, and —
-# when the Scene is built — the Scene's picture and stills. Needs libepoxy, GLM, libpng, FreeType.
+# when the Scene is built — the Scene's picture and stills. Needs libepoxy, GLM, libpng.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VERSOR_EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(PNG REQUIRED)
-find_package(Freetype REQUIRED)
 find_package(glm CONFIG QUIET)
 find_package(Threads REQUIRED)
 
@@ -21,13 +20,10 @@ add_library(versor_render STATIC ${versor_render_sources})
 add_library(versor::render ALIAS versor_render)
 target_include_directories(versor_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(versor_render PUBLIC versor_runtime versor_sim
-  PRIVATE PkgConfig::VERSOR_EPOXY PNG::PNG Freetype::Freetype Threads::Threads)
+  PRIVATE PkgConfig::VERSOR_EPOXY PNG::PNG Threads::Threads)
 if(TARGET glm::glm)
   target_link_libraries(versor_render PRIVATE glm::glm)
 endif()
-# The font of the text overlay (fonts-dejavu-core).
-target_compile_definitions(versor_render PRIVATE
-  VERSOR_FONT_FILE="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 if(versor_render_scene)
   target_link_libraries(versor_render PUBLIC versor_scene)
   target_compile_definitions(versor_render PUBLIC VERSOR_RENDER_HAVE_SCENE=1)
