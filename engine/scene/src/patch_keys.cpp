@@ -536,6 +536,25 @@ const std::array entity_keys{
         .fallback = "true",
         .description = "whether it is drawn at all",
         .example = "visible = false"},
+    Key{.name = "members",
+        .type = KeyType::integer,
+        .fallback = "1",
+        .range = between(1, 1000),
+        .description = "a family: the entity made this many times, name_0 … name_{n−1}, `lambda` in its expressions "
+                       "taking each member's value (see family)",
+        .example = "members = 8"},
+    Key{.name = "family",
+        .type = KeyType::interval,
+        .fallback = "[0, 1]",
+        .description = "the span of `lambda` over a family's members, evenly: λ_k = lo + k (hi − lo)/(n − 1)",
+        .example = "family = [0.25, 2]"},
+    Key{.name = "trail",
+        .type = KeyType::number,
+        .fallback = "0",
+        .range = between(0, 600),
+        .unit = "s",
+        .description = "how long a path it leaves behind in the picture (0: none)",
+        .example = "trail = 2"},
 };
 
 const std::array twist_keys{
