@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
   render->add_option("--out", render_options.out, "the output folder, or a .wav/.flac file (default out)");
   render->add_flag("--audio-only", render_options.audio_only, "only the sound");
   render->add_flag("--quiet", render_options.quiet, "no progress bar");
+  render->add_option("--score", render_options.score,
+                     "a score of timed OSC messages, text or scsynth's NRT (docs/osc.md, Scores)");
 #endif
 #ifdef VERSOR_HAVE_OSC
   versor::app::RunOptions run_options;
@@ -97,6 +99,8 @@ int main(int argc, char** argv) {
                   "only these clients (IPv4 addresses or a.b.c.d/n, comma-separated)")
       ->delimiter(',');
   run->add_option("--record", run_options.record, "record the output to this .wav or .flac file");
+  run->add_option("--record-score", run_options.record_score,
+                  "write every accepted OSC message, at its sample, to this text score at the stop");
   run->add_flag("--quiet", run_options.quiet, "no status line");
   run->add_flag("--print-address-space", run_options.print_space, "print the patch's OSC address space and exit");
 #elif defined(VERSOR_HAVE_AUDIO)

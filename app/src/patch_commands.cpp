@@ -14,6 +14,9 @@
 #include <versor/scene/patch.hpp>
 #include <versor/scene/scene.hpp>
 #include <versor/scene/sound.hpp>
+#ifdef VERSOR_HAVE_OSC
+#include <versor/osc/score.hpp>
+#endif
 
 namespace versor::app {
 namespace {
@@ -121,6 +124,37 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
       err << "\r  [" << std::string(static_cast<std::size_t>(filled), '#')
           << std::string(static_cast<std::size_t>(20 - filled), ' ') << "] " << percent << "%" << std::flush;
     };
+  if (!options.score.empty()) {
+#ifdef VERSOR_HAVE_OSC
+    try {
+      const auto score = osc::load_score(options.score, patch.output.sample_rate);
+      osc::ScoreRender sr;
+      sr.patch = options.patch;
+      sr.seconds = options.seconds;
+      sr.file = file.string();
+      sr.stop = &stop_requested;
+      sr.progress = r.progress;
+      const auto result = osc::render_score(sr, score);
+      if (bar) err << "\n";
+      for (const auto& report : result.reports) err << "versor render: " << report << "\n";
+      out << file.string() << ": " << result.frames << " frames, " << score.events.size() << " score messages\n";
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+      if (result.stopped) {
+        err << "versor render: stopped; " << file.string() << " holds the first " << result.frames << " frames\n";
+        return 130;
+      }
+      return 0;
+    } catch (const std::exception& e) {
+      if (bar) err << "\n";
+      err << "versor render: " << e.what() << "\n";
+      return 1;
+    }
+#else
+    err << "versor render: --score needs the osc part (configured with VERSOR_WITHOUT=osc)\n";
+    return 1;
+#endif
+  }
   try {
     const auto result = scene::render_audio(patch, r);
     if (bar) err << "\n";

@@ -19,6 +19,7 @@
 #include <versor/audio/recorder.hpp>
 #include <versor/audio/rt_guard.hpp>
 #include <versor/osc/dispatcher.hpp>
+#include <versor/osc/score.hpp>
 #include <versor/osc/server.hpp>
 #include <versor/osc/session.hpp>
 
@@ -31,20 +32,19 @@ using Clock = std::chrono::steady_clock;
 std::atomic<bool> stop_flag{false};
 extern "C" void on_stop_signal(int) { stop_flag.store(true); }
 
-// Recording: one Recorder at a time, pushed by the audio thread through an atomic pointer (never locked);
-// a stop clears the pointer, waits until the audio thread has finished a block since (so no push is in
-// flight), then drains and closes the file.
+// Recording: one Recorder at a time, attached to the audio's RecordingTap (the clocked thread's own, or the
+// device stream's): the audio thread only reads a pointer atomically; a stop detaches it (attach waits
+// until no push is in flight), then drains and closes the file here.
 class Recording {
  public:
   Recording(int channels, int rate, std::string fallback)
       : channels_(channels), rate_(rate), fallback_(std::move(fallback)) {}
   ~Recording() { (void)stop(); }
 
-  // Audio thread.
-  void push(const float* const* out, int n) noexcept {
-    if (audio::Recorder* r = tap_.load(std::memory_order_acquire)) r->push(out, n);
-    blocks_.fetch_add(1, std::memory_order_release);
-  }
+  // The tap to record through (before the first start): a device stream's.
+  void use(audio::RecordingTap& tap) noexcept { tap_ = &tap; }
+  // Audio thread (the clocked one).
+  void push(const float* const* out, int n) noexcept { own_.push(out, n); }
   std::string start(const std::string& asked) {
     std::lock_guard lock(mutex_);
     if (recorder_) return "already recording to " + path_;
@@ -66,19 +66,15 @@ class Recording {
       return std::string("cannot record to ") + path + ": " + e.what();
     }
     path_ = path;
-    tap_.store(recorder_.get(), std::memory_order_release);
+    (void)tap_->attach(recorder_.get());
     return "";
   }
-  std::string stop(bool audio_running = true) {
+  std::string stop() {
     std::lock_guard lock(mutex_);
     if (!recorder_) return "not recording";
-    tap_.store(nullptr, std::memory_order_release);
-    const auto seen = blocks_.load(std::memory_order_acquire);
-    for (int i = 0; audio_running && i < 200 && blocks_.load(std::memory_order_acquire) < seen + 2; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    (void)tap_->attach(nullptr);
     recorder_->stop();
     lost_ += recorder_->frames_lost();
-    written_ = recorder_->frames_written();
     recorder_.reset();
     return "";
   }
@@ -94,9 +90,9 @@ class Recording {
   int takes_ = 0;
   std::mutex mutex_;
   std::unique_ptr<audio::Recorder> recorder_;
-  std::atomic<audio::Recorder*> tap_{nullptr};
-  std::atomic<std::uint64_t> blocks_{0};
-  std::uint64_t lost_ = 0, written_ = 0;
+  audio::RecordingTap own_;
+  audio::RecordingTap* tap_ = &own_;
+  std::uint64_t lost_ = 0;
 };
 
 // With --audio none: Engine::process every block period (sleep_until), as a sound card would call it.
@@ -186,6 +182,11 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const int rate = static_cast<int>(engine.config().sample_rate), block = engine.config().block_size;
   osc::Dispatcher dispatcher(engine, 1, queue, outbox, shared, osc::AudioClock::live(rate));
   dispatcher.set_space(session->space());
+  std::unique_ptr<osc::ScoreRecorder> score;
+  if (!o.record_score.empty()) {
+    score = std::make_unique<osc::ScoreRecorder>(rate);
+    dispatcher.on_accept = [&score](std::int64_t n, const osc::Message& m, osc::Action a) { score->record(n, m, a); };
+  }
   session->on_space = [&](std::shared_ptr<const osc::AddressSpace> s) { dispatcher.set_space(std::move(s)); };
   std::mutex log_mutex;
   const bool tty = isatty(STDERR_FILENO) && !o.quiet;
@@ -209,33 +210,25 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const auto& po = session->scene().patch().output;
   const std::string device_name = o.device.empty() ? po.device : o.device;
   const std::string host_api = o.host_api.empty() ? po.host_api : o.host_api;
-  std::unique_ptr<audio::Recorder> device_recorder;  // a device stream takes its recorder when it opens
   if (o.audio == "device") {
     try {
-      if (!o.record.empty()) {
-        device_recorder = std::make_unique<audio::Recorder>(o.record, engine.output_channels(), rate);
-        device_recorder->start();
-      }
-      device = std::make_unique<audio::DeviceStream>(engine, device_name, host_api, device_recorder.get());
+      device = std::make_unique<audio::DeviceStream>(engine, device_name, host_api);
     } catch (const std::exception& e) {
       err << "versor run: audio: " << e.what() << "\n(use --audio none to run without sound hardware)\n";
       return 1;
     }
-    session->record_start = [](const std::string&) {
-      return std::string("recording from OSC needs --audio none in this build (or --record FILE at the start)");
-    };
-    session->record_stop = [] { return std::string("recording from OSC needs --audio none in this build"); };
+    recording.use(device->tap());
   } else {
-    if (!o.record.empty()) {
-      if (const std::string r = recording.start(""); !r.empty()) {
-        err << "versor run: " << r << "\n";
-        return 1;
-      }
-    }
     clocked = std::make_unique<ClockedAudio>(engine, recording, shared);
-    session->record_start = [&](const std::string& p) { return recording.start(p); };
-    session->record_stop = [&] { return recording.stop(); };
   }
+  if (!o.record.empty()) {
+    if (const std::string r = recording.start(""); !r.empty()) {
+      err << "versor run: " << r << "\n";
+      return 1;
+    }
+  }
+  session->record_start = [&](const std::string& p) { return recording.start(p); };
+  session->record_stop = [&] { return recording.stop(); };
 
   stop_flag = false;
   std::signal(SIGINT, on_stop_signal);
@@ -293,20 +286,20 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   if (tty) err << "\n";
   // stop in reverse: no more OSC, the voices released, the audio run out, the file closed
   server->stop();
+  if (score) {
+    try {
+      score->write(o.record_score);
+    } catch (const std::exception& e) {
+      err << "versor run: " << e.what() << "\n";
+    }
+  }
   rendering = false;
   render.join();
   session->stop(engine.now());
-  if (clocked) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the releases heard in the recording
-    (void)recording.stop();
-    clocked->stop();
-  }
-  if (device) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    device->stop();
-  }
-  if (device_recorder) device_recorder->stop();
-  (void)recording.stop(false);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the releases heard in the recording
+  (void)recording.stop();
+  if (clocked) clocked->stop();
+  if (device) device->stop();
   out << "versor run: stopped — " << dispatcher.counters().received.load() << " messages received, "
       << dispatcher.counters().rejected.load() << " rejected, " << dispatcher.counters().late.load() << " late, "
       << shared.deadline_misses.load() << " deadline misses" << (recording.lost() ? ", recording lost frames" : "")

@@ -2,7 +2,8 @@
 // rate and heard through the audio device (PortAudio: --device, --host-api) or, with --audio none, a
 // clocked thread that renders every block on time with no sound hardware; the OSC server (docs/osc.md:
 // UDP and TCP on --osc-port, bound to --osc-bind, 127.0.0.1 unless told otherwise, an optional allow-list);
-// hot reload; recording (--record FILE, and /record/start, /record/stop). SIGINT or SIGTERM stops it
+// hot reload; recording (--record FILE, and /record/start, /record/stop); the session as a score
+// (--record-score FILE: every accepted message at its sample, docs/osc.md, Scores). SIGINT or SIGTERM stops it
 // cleanly (the recording finalised, every port closed, exit 0). A port in use, a missing device or a bad
 // patch is one message and exit 1.
 //
@@ -24,6 +25,7 @@ struct RunOptions {
   std::string osc_bind = "127.0.0.1";
   std::vector<std::string> osc_allow;
   std::string record;
+  std::string record_score;  // every accepted message written to this text score at the stop
   bool quiet = false;        // no status line even on a terminal
   bool print_space = false;  // print the address space (Markdown) and exit
 };

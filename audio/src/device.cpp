@@ -138,6 +138,7 @@ int DeviceStream::callback(const void*, void* output, unsigned long frames, cons
     for (int c = 0; c < channels && c < 64; ++c) at[c] = out[c] + done;
     self->engine_.process(at, n);
     if (self->recorder_) self->recorder_->push(at, n);
+    self->tap_.push(at, n);
     done += static_cast<unsigned long>(n);
   }
   self->callbacks_.fetch_add(1, std::memory_order_relaxed);

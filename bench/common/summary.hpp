@@ -1,6 +1,6 @@
 // The shared main of the benchmark programs: runs the registered Google Benchmarks with the console
 // reporter, collects each benchmark's median (of its repetitions) in nanoseconds, wall and CPU, and its
-// counters, and with `--summary` calls the program's own table printer afterwards.
+// counters (a benchmark run once: its one run), and with `--summary` calls the program's own table printer afterwards.
 //
 //     void print_summary(const versor::bench::Medians& m) { ... m.wall_ns.at("BM_MotMulMot") ... }
 //     int main(int argc, char** argv) { return versor::bench::run(argc, argv, print_summary); }
@@ -39,7 +39,10 @@ class Medians : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs) {
-      if (r.aggregate_name != "median") continue;
+      // a benchmark run once has no aggregates: its one run stands for the median (a median, when
+      // repetitions give one, comes after the runs and replaces it)
+      const bool single = r.run_type == Run::RT_Iteration && r.repetitions <= 1;
+      if (r.aggregate_name != "median" && !single) continue;
       const double to_ns = r.time_unit == benchmark::kSecond        ? 1e9
                            : r.time_unit == benchmark::kMillisecond ? 1e6
                            : r.time_unit == benchmark::kMicrosecond ? 1e3

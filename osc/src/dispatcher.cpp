@@ -111,12 +111,26 @@ void Dispatcher::packet(std::span<const std::uint8_t> bytes, Peer from) {
   decode(bytes, limits_, sink);
 }
 
+std::int64_t Dispatcher::sample_of(const Message& m, bool& late) const noexcept {
+  // a timetag becomes a sample of the audio clock; one already past is late (next block's start)
+  late = false;
+  if (m.time == immediately || m.time == 0 || !clock_.ready()) return -1;
+  const std::int64_t at = clock_.sample(m.time);
+  if (at < engine_.now()) {
+    late = true;
+    return -1;
+  }
+  return at;
+}
+
 void Dispatcher::message(const Message& m, Peer from) {
   counters_.received.fetch_add(1, std::memory_order_relaxed);
   const AddressSpace& space = *space_;
   Reason why = Reason::unknown_address;
   std::string detail;
-  bool any = false;
+  bool any = false, late = false;
+  const std::int64_t at = sample_of(m, late);
+  Action first_action = Action::param;
   if (is_pattern(m.address)) {
     space.match(m.address, matches_);
     if (matches_.empty()) detail = "the pattern " + std::string(m.address) + " matches no address";
@@ -124,7 +138,8 @@ void Dispatcher::message(const Message& m, Peer from) {
     for (int i : matches_) {
       Reason r;
       std::string d;
-      if (apply(space[i], m, from, r, d)) {
+      if (apply(space[i], m, at, from, r, d)) {
+        if (!any) first_action = space[i].action;
         any = true;
       } else if (first) {
         why = r, detail = std::move(d), first = false;
@@ -135,26 +150,35 @@ void Dispatcher::message(const Message& m, Peer from) {
   } else {
     const int i = space.find(m.address);
     if (i < 0) {
-      // the nearest address costs an edit distance to every node: at most 200 a second (a flood of unknown
-      // addresses then costs what any refusal costs)
-      const auto t = std::chrono::steady_clock::now();
-      hints_ = std::min(50.0, hints_ + 200.0 * std::chrono::duration<double>(t - hint_time_).count());
-      hint_time_ = t;
-      const bool hint = hints_ >= 1;
-      if (hint) hints_ -= 1;
-      const std::string near = hint ? space.nearest(m.address) : std::string();
-      detail = "no node at " + std::string(m.address) + (near.empty() ? "" : " (nearest: " + near + ")");
+      detail = unknown(space, m.address);
     } else {
-      any = apply(space[i], m, from, why, detail);
+      any = apply(space[i], m, at, from, why, detail);
+      first_action = space[i].action;
     }
   }
-  if (any)
+  if (any) {
     counters_.accepted.fetch_add(1, std::memory_order_relaxed);
-  else
+    if (late) counters_.late.fetch_add(1, std::memory_order_relaxed);
+    // untimed: the engine's clock now, the start of the next block it renders (docs/osc.md, Scores)
+    if (on_accept) on_accept(at >= 0 ? at : engine_.now(), m, first_action);
+  } else {
     reject(from, m.address, why, detail);
+  }
 }
 
-bool Dispatcher::apply(const Node& n, const Message& m, Peer from, Reason& why, std::string& detail) {
+std::string Dispatcher::unknown(const AddressSpace& space, std::string_view address) {
+  // the nearest address costs an edit distance to every node: at most 200 a second (a flood of unknown
+  // addresses then costs what any refusal costs)
+  const auto t = std::chrono::steady_clock::now();
+  hints_ = std::min(50.0, hints_ + 200.0 * std::chrono::duration<double>(t - hint_time_).count());
+  hint_time_ = t;
+  const bool hint = hints_ >= 1;
+  if (hint) hints_ -= 1;
+  const std::string near = hint ? space.nearest(address) : std::string();
+  return "no node at " + std::string(address) + (near.empty() ? "" : " (nearest: " + near + ")");
+}
+
+bool Dispatcher::validate(const Node& n, const Message& m, Command& c, Reason& why, std::string& detail) const {
   // the argument list: the first signature that fits
   const std::string* sig = nullptr;
   for (const auto& s : n.signatures) {
@@ -172,10 +196,8 @@ bool Dispatcher::apply(const Node& n, const Message& m, Peer from, Reason& why, 
                                   : n.address + " expects " + expected(n) + ", got ," + std::string(m.types);
     return false;
   }
-  Command c;
   c.kind = n.action;
   c.index = n.index;
-  c.peer = from;
   c.address = n.address;
   c.version = space_->version();
   int numeric = 0;
@@ -204,17 +226,57 @@ bool Dispatcher::apply(const Node& n, const Message& m, Peer from, Reason& why, 
     ++numeric;
   }
   c.count = numeric;
+  if (n.action == Action::get && space_->find(c.strings[0]) < 0) {
+    why = Reason::unknown_address;
+    const std::string near = space_->nearest(c.strings[0]);
+    detail = "no node at " + c.strings[0] + (near.empty() ? "" : " (nearest: " + near + ")");
+    return false;
+  }
+  return true;
+}
 
-  // when: a timetag becomes a sample of the audio clock; one already past is late (next block's start)
-  const std::int64_t now = engine_.now();
-  std::int64_t at = -1;
-  if (m.time != immediately && m.time != 0 && clock_.ready()) {
-    at = clock_.sample(m.time);
-    if (at < now) {
-      counters_.late.fetch_add(1, std::memory_order_relaxed);
-      at = -1;
+bool Dispatcher::check(const Message& m, Reason& why, std::string& detail, std::vector<Action>* actions) {
+  refresh_space();
+  const AddressSpace& space = *space_;
+  std::vector<int> nodes;
+  if (is_pattern(m.address)) {
+    space.match(m.address, nodes);
+    if (nodes.empty()) {
+      why = Reason::unknown_address;
+      detail = "the pattern " + std::string(m.address) + " matches no address";
+      return false;
+    }
+  } else if (const int i = space.find(m.address); i >= 0) {
+    nodes.push_back(i);
+  } else {
+    why = Reason::unknown_address;
+    const std::string near = space.nearest(m.address);
+    detail = "no node at " + std::string(m.address) + (near.empty() ? "" : " (nearest: " + near + ")");
+    return false;
+  }
+  bool any = false;
+  Reason first_why = Reason::unknown_address;
+  std::string first_detail;
+  for (int i : nodes) {
+    Command c;
+    Reason r;
+    std::string d;
+    if (validate(space[i], m, c, r, d)) {
+      any = true;
+      if (actions) actions->push_back(space[i].action);
+    } else if (first_detail.empty()) {
+      first_why = r, first_detail = std::move(d);
     }
   }
+  if (!any) why = first_why, detail = std::move(first_detail);
+  return any;
+}
+
+bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer from, Reason& why, std::string& detail) {
+  Command c;
+  c.peer = from;
+  if (!validate(n, m, c, why, detail)) return false;
+  const std::int64_t now = engine_.now();
   c.time = at;
 
   switch (n.action) {
@@ -238,17 +300,9 @@ bool Dispatcher::apply(const Node& n, const Message& m, Peer from, Reason& why, 
       why = Reason::refused;
       detail = "no score is loaded (the transport comes with scores)";
       return false;
-    case Action::get: {
-      const int i = space_->find(c.strings[0]);
-      if (i < 0) {
-        why = Reason::unknown_address;
-        const std::string near = space_->nearest(c.strings[0]);
-        detail = "no node at " + c.strings[0] + (near.empty() ? "" : " (nearest: " + near + ")");
-        return false;
-      }
-      c.index = i;
+    case Action::get:
+      c.index = space_->find(c.strings[0]);
       break;
-    }
     case Action::sync:
       // every engine command queued before it is applied by the end of the next block
       c.horizon = now + engine_.config().block_size;

@@ -3,6 +3,7 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
+#include <linux/sock_diag.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
@@ -11,9 +12,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -49,7 +52,7 @@ struct Server::Impl {
   std::unordered_map<std::uint64_t, int> udp_peers;  // address:port → peer
   std::thread thread;
   std::atomic<bool> running{false};
-  std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(65536);
+  std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(65536);  // TCP
   std::vector<Outbox::Packet> out;
 
   Impl(ServerOptions o, Dispatcher& d, Outbox& ob, Shared& s, ServerCounters& c)
@@ -191,19 +194,61 @@ struct Server::Impl {
     }
   }
 
+  // UDP: datagrams taken `batch` at a time (recvmmsg: one system call for many), each slot as large as a
+  // datagram can be; the kernel's count of datagrams dropped for a full receive buffer (SO_RXQ_OVFL) comes
+  // with each one.
+  static constexpr int batch = 64;
+  static constexpr std::size_t slot = 65536;
+  static constexpr std::size_t control = CMSG_SPACE(sizeof(std::uint32_t));
+  std::vector<std::uint8_t> slots = std::vector<std::uint8_t>(batch * slot);
+  std::array<mmsghdr, batch> headers{};
+  std::array<iovec, batch> vectors{};
+  std::array<sockaddr_in, batch> senders{};
+  std::array<std::array<char, control>, batch> controls{};
+
   void read_udp() {
-    for (int k = 0; k < 256; ++k) {  // then the others get their turn
-      sockaddr_in from{};
-      socklen_t len = sizeof from;
-      const ssize_t n =
-          ::recvfrom(udp, buffer.data(), buffer.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &len);
-      if (n < 0) return;
-      if (!allowed(from)) {
-        dispatcher.not_allowed();
-        continue;
+    for (int round = 0; round < 16; ++round) {  // then the others get their turn
+      for (int k = 0; k < batch; ++k) {
+        vectors[k] = {slots.data() + static_cast<std::size_t>(k) * slot, slot};
+        msghdr& h = headers[k].msg_hdr;
+        h.msg_name = &senders[k];
+        h.msg_namelen = sizeof(sockaddr_in);
+        h.msg_iov = &vectors[k];
+        h.msg_iovlen = 1;
+        h.msg_control = controls[k].data();
+        h.msg_controllen = control;
+        h.msg_flags = 0;
       }
-      dispatcher.packet({buffer.data(), static_cast<std::size_t>(n)}, udp_peer(from));
+      const int n = ::recvmmsg(udp, headers.data(), batch, MSG_DONTWAIT, nullptr);
+      if (n <= 0) return;
+      counters.udp_batches.fetch_add(1, std::memory_order_relaxed);
+      for (int k = 0; k < n; ++k) {
+        msghdr& h = headers[k].msg_hdr;
+        for (cmsghdr* c = CMSG_FIRSTHDR(&h); c; c = CMSG_NXTHDR(&h, c))
+          if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+            std::uint32_t dropped;
+            std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
+            counters.kernel_drops.store(dropped, std::memory_order_relaxed);
+          }
+        const sockaddr_in& from = senders[k];
+        if (!allowed(from)) {
+          dispatcher.not_allowed();
+          continue;
+        }
+        dispatcher.packet({slots.data() + static_cast<std::size_t>(k) * slot, headers[k].msg_len}, udp_peer(from));
+      }
+      if (n < batch) return;
     }
+  }
+
+  // The kernel's drops now (SO_MEMINFO), for the ones after the last datagram read (SO_RXQ_OVFL comes only
+  // with a datagram).
+  void kernel_drops() {
+    std::array<std::uint32_t, SK_MEMINFO_VARS> info{};
+    socklen_t len = sizeof info;
+    if (getsockopt(udp, SOL_SOCKET, SO_MEMINFO, info.data(), &len) == 0 &&
+        len > SK_MEMINFO_DROPS * sizeof(std::uint32_t))
+      counters.kernel_drops.store(info[SK_MEMINFO_DROPS], std::memory_order_relaxed);
   }
 
   void accept_tcp() {
@@ -287,6 +332,7 @@ struct Server::Impl {
         [[maybe_unused]] const auto r = ::read(wake, &x, sizeof x);
       }
       if (fds[1].revents & POLLIN) read_udp();
+      kernel_drops();
       if (fds[2].revents & POLLIN) accept_tcp();
       for (std::size_t k = 3; k < fds.size(); ++k)
         if (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) read_tcp(ids[k - 3]);
@@ -343,8 +389,20 @@ Server::Server(ServerOptions options, Dispatcher& dispatcher, Outbox& outbox, Sh
   m.udp = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (m.udp < 0 || ::bind(m.udp, reinterpret_cast<sockaddr*>(&at), sizeof at) != 0)
     throw std::runtime_error("cannot listen on " + where + " (UDP): " + std::strerror(errno));
-  const int big = 4 << 20;
+  // the receive buffer as large as the system allows (net.core.rmem_max; the kernel doubles what is asked
+  // for its bookkeeping), so that a burst waits in it rather than being dropped
+  int big = 4 << 20;
+  if (std::ifstream max("/proc/sys/net/core/rmem_max"); max) {
+    long v = 0;
+    if (max >> v && v > big) big = static_cast<int>(std::min<long>(v, 1L << 30));
+  }
   setsockopt(m.udp, SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
+  int got = 0;
+  socklen_t got_len = sizeof got;
+  getsockopt(m.udp, SOL_SOCKET, SO_RCVBUF, &got, &got_len);
+  counters_.receive_buffer.store(static_cast<std::uint64_t>(got));
+  const int on = 1;
+  setsockopt(m.udp, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);
   socklen_t len = sizeof at;
   getsockname(m.udp, reinterpret_cast<sockaddr*>(&at), &len);
   port_ = ntohs(at.sin_port);

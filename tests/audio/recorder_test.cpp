@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -75,6 +77,61 @@ TEST(Recorder, AFullRingCountsWhatItLoses) {
   rec.stop();
   EXPECT_EQ(rec.frames_written(), 480u);
   std::filesystem::remove(path);
+}
+
+// A recording switched on and off while an audio thread pushes (under the allocation hook): each take holds
+// whole blocks, consecutive, each block in exactly one take or in none; the audio thread never waits.
+TEST(RecordingTap, TakesSwitchedWhileTheAudioRunsHoldConsecutiveBlocks) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string stem = "versor_tap_" + std::to_string(::getpid()) + "_";
+  va::RecordingTap tap;
+  std::atomic<bool> running{true};
+  std::atomic<int> blocks{0};
+  std::thread audio([&] {
+    std::vector<float> a(64), b(64);
+    float* out[2] = {a.data(), b.data()};
+    for (int k = 0; running.load(); ++k) {
+      {
+        va::rt::AudioCallbackScope scope;
+        std::fill(a.begin(), a.end(), static_cast<float>(k) / 1024);  // every sample of block k is k/1024 (exact)
+        std::fill(b.begin(), b.end(), -static_cast<float>(k) / 1024);
+        tap.push(out, 64);
+      }
+      blocks.store(k + 1);
+      std::this_thread::sleep_for(std::chrono::microseconds(300));
+    }
+  });
+  std::vector<std::string> takes;
+  for (int t = 0; t < 4; ++t) {
+    takes.push_back((dir / (stem + std::to_string(t) + ".wav")).string());
+    auto rec = std::make_unique<va::Recorder>(takes.back(), 2, 48000);
+    rec->start();
+    EXPECT_EQ(tap.attach(rec.get()), nullptr);
+    const int at = blocks.load();
+    while (blocks.load() < at + 50) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_EQ(tap.attach(nullptr), rec.get());
+    rec->stop();  // safe: attach returned it, so no push into it is in flight
+    EXPECT_EQ(rec->frames_lost(), 0u);
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  }
+  running = false;
+  audio.join();
+  float last = -1;
+  for (const auto& path : takes) {
+    const auto f = va::read_sound_file(path);
+    ASSERT_EQ(f.channels, 2);
+    ASSERT_GE(f.frames(), 50 * 64);
+    ASSERT_EQ(f.frames() % 64, 0);
+    const float first = f.samples[0];
+    EXPECT_GT(first, last);  // after the previous take's blocks
+    for (std::int64_t i = 0; i < f.frames(); ++i) {
+      const float v = first + static_cast<float>(i / 64) / 1024;
+      ASSERT_EQ(f.samples[static_cast<std::size_t>(2 * i)], v) << path << " " << i;
+      ASSERT_EQ(f.samples[static_cast<std::size_t>(2 * i + 1)], -v);
+    }
+    last = f.samples[static_cast<std::size_t>(2 * (f.frames() - 1))];
+    std::filesystem::remove(path);
+  }
 }
 
 TEST(Device, AnUnknownDeviceFailsListingTheAvailableOnes) {

@@ -1,6 +1,6 @@
 # Tests of osc/: the decoder and its corpus of bad packets, the address space (and docs/osc.md against
 # it), the dispatcher's validation and replies, timetags landing on their exact sample offline, the
-# session's commands; and the server driven as a process by clients no one here wrote (liblo's oscsend
+# session's commands, scores; and the server driven as a process by clients no one here wrote (liblo's oscsend
 # and oscdump, Python's liblo module), end to end and under a flood.
 if(NOT TARGET versor_osc)
   return()
@@ -18,7 +18,7 @@ find_program(VERSOR_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(VERSOR_OSCSEND oscsend)
 find_program(VERSOR_OSCDUMP oscdump)
 if(VERSOR_SYSTEM_PYTHON AND VERSOR_OSCSEND AND VERSOR_OSCDUMP)
-  foreach(t end_to_end flood)
+  foreach(t end_to_end flood score_live)
     add_test(NAME osc.${t} COMMAND ${VERSOR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py $<TARGET_FILE:versor>
       ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(osc.${t} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

@@ -1,5 +1,6 @@
 // Live output through PortAudio: the engine's process() is the stream callback (non-interleaved
-// float, the engine's block size), optionally feeding a Recorder. Devices are chosen by exact
+// float, the engine's block size), optionally feeding a Recorder given at the open, and a RecordingTap
+// (tap()) that a recording can be attached to and detached from while the stream runs. Devices are chosen by exact
 // name, by a unique part of the name, or by index, within a host API ("JACK", "ALSA", or any).
 // Anything that does not fit — no such device or host API, too few output channels, a rate the
 // device refuses — is one std::runtime_error whose message lists what is available.
@@ -37,6 +38,8 @@ class DeviceStream {
   void stop();
   [[nodiscard]] const DeviceInfo& device() const noexcept { return info_; }
   [[nodiscard]] std::uint64_t callbacks() const noexcept { return callbacks_.load(std::memory_order_relaxed); }
+  // Recordings switched while the stream runs.
+  [[nodiscard]] RecordingTap& tap() noexcept { return tap_; }
 
  public:
   // The stream callback (called through PortAudio's exact signature in device.cpp).
@@ -45,6 +48,7 @@ class DeviceStream {
  private:
   Engine& engine_;
   Recorder* recorder_;
+  RecordingTap tap_;
   DeviceInfo info_;
   void* stream_ = nullptr;
   std::atomic<std::uint64_t> callbacks_{0};

@@ -48,4 +48,32 @@ class Recorder {
   std::thread writer_;
 };
 
+// A recording switched on and off while the audio runs (a live device's stream, /record/start and
+// /record/stop): the audio thread pushes through a pointer it reads atomically, holding a flag while it
+// does (no lock, allocation or system call); attach() is any other thread's, and returns the recorder it
+// replaced once no push into it is in flight, so that the caller may stop and destroy it.
+//
+//   tap.attach(&rec);                 // from the next block on
+//   tap.push(planar, 128);            // in the audio callback
+//   tap.attach(nullptr)->stop();      // off, then drained and closed off the audio thread
+class RecordingTap {
+ public:
+  void push(const float* const* planar, int frames) noexcept {
+    // sequentially consistent: either attach() sees the flag, or this push sees attach()'s pointer
+    busy_.store(true);
+    if (Recorder* r = recorder_.load()) r->push(planar, frames);
+    busy_.store(false, std::memory_order_release);
+  }
+  Recorder* attach(Recorder* r) noexcept {
+    Recorder* old = recorder_.exchange(r);
+    while (busy_.load()) std::this_thread::yield();
+    return old;
+  }
+  [[nodiscard]] bool attached() const noexcept { return recorder_.load(std::memory_order_relaxed) != nullptr; }
+
+ private:
+  std::atomic<Recorder*> recorder_{nullptr};
+  std::atomic<bool> busy_{false};
+};
+
 }  // namespace versor::audio

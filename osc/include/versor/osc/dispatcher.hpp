@@ -64,6 +64,15 @@ class Dispatcher {
   // Lead: how early a timed command goes into the engine's queue (default two blocks).
   void set_lead(std::int64_t samples) noexcept { lead_ = samples; }
 
+  // Validation only, against the tree of now (a score's lines, before rendering): true when the message
+  // would be accepted by at least one node (whose actions are appended to `actions`); else the reason and
+  // what is wrong. Nothing is queued, counted or sent.
+  [[nodiscard]] bool check(const Message& m, Reason& why, std::string& detail, std::vector<Action>* actions = nullptr);
+
+  // OSC thread: every message accepted, with its sample (timed: its timetag's; untimed: the engine's clock
+  // when it arrived) and the action of the first node that took it (a score being recorded, score.hpp).
+  std::function<void(std::int64_t sample, const Message& m, Action action)> on_accept;
+
   // The server's part of /notify: (peer, on, port (0: the sender's own)); true when it was done.
   std::function<bool(Peer, bool, int)> on_notify;
 
@@ -80,7 +89,10 @@ class Dispatcher {
   };
   class Decoding;
   void message(const Message& m, Peer from);
-  bool apply(const Node& n, const Message& m, Peer from, Reason& why, std::string& detail);
+  bool validate(const Node& n, const Message& m, Command& c, Reason& why, std::string& detail) const;
+  bool apply(const Node& n, const Message& m, std::int64_t at, Peer from, Reason& why, std::string& detail);
+  std::int64_t sample_of(const Message& m, bool& late) const noexcept;
+  std::string unknown(const AddressSpace& space, std::string_view address);
   void reject(Peer to, std::string_view address, Reason r, const std::string& detail);
   void status_reply(Peer to);
   bool refresh_space();

@@ -1,11 +1,11 @@
-// The OSC server's transport: one UDP socket and one TCP listener on the same port number and bind
-// address (127.0.0.1 unless told otherwise), a thread that polls them, hands each packet to the
-// Dispatcher with the peer it came from, keeps the Dispatcher's timed commands flowing into the engine,
-// observes the audio clock, and sends what the Outbox holds: replies to their peer (rate-limited per
-// peer: a token bucket, what does not fit is counted, not sent), the state stream to every subscriber.
-// TCP carries OSC packets each prefixed by its size (a 32-bit big-endian count, OSC 1.0's stream
-// framing). A peer not on the allow-list gets nothing (its packets are counted as not_allowed). A UDP
-// subscriber's stream goes through a socket connected to it, so that a vanished client's refusals
+// The OSC server's transport: one UDP socket (read by recvmmsg, up to 64 datagrams a call; its receive
+// buffer as large as net.core.rmem_max allows; the kernel's drops counted) and one TCP listener on the same port number
+// and bind address (127.0.0.1 unless told otherwise), a thread that polls them, hands each packet to the Dispatcher
+// with the peer it came from, keeps the Dispatcher's timed commands flowing into the engine, observes the audio clock,
+// and sends what the Outbox holds: replies to their peer (rate-limited per peer: a token bucket, what does not fit is
+// counted, not sent), the state stream to every subscriber. TCP carries OSC packets each prefixed by its size (a 32-bit
+// big-endian count, OSC 1.0's stream framing). A peer not on the allow-list gets nothing (its packets are counted as
+// not_allowed). A UDP subscriber's stream goes through a socket connected to it, so that a vanished client's refusals
 // (ICMP port unreachable) are seen: after three failed sends it is dropped, as a TCP peer whose
 // connection fails.
 //
@@ -36,6 +36,9 @@ struct ServerOptions {
 
 struct ServerCounters {
   std::atomic<std::uint64_t> replies{0}, replies_suppressed{0}, stream_packets{0}, dropped_peers{0}, tcp_connections{0};
+  std::atomic<std::uint64_t> kernel_drops{0};    // UDP datagrams the kernel dropped, its receive buffer full
+  std::atomic<std::uint64_t> udp_batches{0};     // recvmmsg calls that returned datagrams
+  std::atomic<std::uint64_t> receive_buffer{0};  // the UDP socket's receive buffer, bytes (as the kernel reports)
 };
 
 class Server {
