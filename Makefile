@@ -11,6 +11,7 @@ PACKAGES := g++ cmake ninja-build pkg-config \
   libgtest-dev libgmock-dev libbenchmark-dev libsndfile1-dev libmysofa-dev libfftw3-dev \
   libreaderwriterqueue-dev libtomlplusplus-dev libcli11-dev libpng-dev \
   jackd2 xvfb ffmpeg sox python3-liblo clang-14 supercollider-server
+PACKAGES += libboost-dev nlohmann-json3-dev libavahi-client-dev python3-websockets curl
 
 .PHONY: all deps configure build test bench demo tour clean
 
@@ -42,7 +43,7 @@ test: build
 bench: build
 	$(BUILD)/bench/ga_bench --summary
 	$(BUILD)/bench/geo_bench
-	@for b in sim_bench runtime_bench audio_bench scene_bench osc_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
+	@for b in sim_bench runtime_bench audio_bench scene_bench osc_bench oscquery_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
 	  if [ -n "$$p" ]; then echo "== $$b"; $$p --summary || exit 1; fi; done
 	@p=$$(find $(BUILD)/bench -name scsynth_compare -type f -perm -u+x | head -1); \
 	  if [ -n "$$p" ] && command -v scsynth >/dev/null 2>&1; then echo "== scsynth_compare (SuperCollider's scsynth, NRT)"; $$p || exit 1; fi

@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
   run->add_option("--device", run_options.device, "the output device: a name, a unique part of one, or an index");
   run->add_option("--host-api", run_options.host_api, "the host API: JACK, ALSA, ...");
   run->add_option("--osc-port", run_options.osc_port, "the OSC port, UDP and TCP (default 57130)");
+  run->add_option("--oscquery-port", run_options.oscquery_port,
+                  "the OSCQuery port, HTTP and WebSocket (default 57131; 0: any free port, printed at the start)");
+  run->add_flag("--no-mdns", run_options.no_mdns, "do not advertise the server over mDNS (Avahi)");
   run->add_option("--osc-bind", run_options.osc_bind, "the address to listen on (default 127.0.0.1; 0.0.0.0: all)");
   run->add_option("--osc-allow", run_options.osc_allow,
                   "only these clients (IPv4 addresses or a.b.c.d/n, comma-separated)")

@@ -19,6 +19,8 @@
 #include <versor/audio/recorder.hpp>
 #include <versor/audio/rt_guard.hpp>
 #include <versor/osc/dispatcher.hpp>
+#include <versor/osc/mdns.hpp>
+#include <versor/osc/oscquery_server.hpp>
 #include <versor/osc/server.hpp>
 #include <versor/osc/session.hpp>
 
@@ -203,6 +205,26 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     return 1;
   }
 
+  // OSCQuery on the same address and allow-list; its WebSocket's OSC packets dispatched by the OSC thread
+  std::unique_ptr<osc::QueryServer> query;
+  const std::string stem = std::filesystem::path(o.patch).stem().string();
+  const std::string& patch_name = session->scene().patch().name;
+  try {
+    query = std::make_unique<osc::QueryServer>(
+        osc::QueryOptions{.bind = o.osc_bind,
+                          .port = o.oscquery_port,
+                          .allow = o.osc_allow,
+                          .host = {.name = "versor: " + (patch_name.empty() ? stem : patch_name),
+                                   .osc_ip = o.osc_bind,
+                                   .osc_port = server->port()}},
+        shared);
+  } catch (const std::exception& e) {
+    err << "versor run: " << e.what() << "\n";
+    return 1;
+  }
+  query->on_packet = [&server](std::string bytes, osc::Peer from) { return server->inject(std::move(bytes), from); };
+  server->on_external = [&query](osc::Peer to, const std::string& bytes) { query->deliver(to, bytes); };
+
   Recording recording(engine.output_channels(), rate, o.record);
   std::unique_ptr<ClockedAudio> clocked;
   std::unique_ptr<audio::DeviceStream> device;
@@ -250,6 +272,8 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
       const std::int64_t now = engine.now();
       if (now + block >= start) {  // a frame is stepped one block before its first sample is rendered
         session->frame(session->frame_end(k++));
+        // the values OSCQuery serves, taken between steps (the HTTP thread never reads the Scene)
+        query->publish(session->space(), session->scene(), shared.frames.load(std::memory_order_relaxed));
         continue;
       }
       const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
@@ -257,6 +281,10 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     }
   });
   server->start();
+  query->start();
+  std::unique_ptr<osc::Advertiser> mdns;
+  if (!o.no_mdns)
+    mdns = std::make_unique<osc::Advertiser>("versor " + stem, query->port(), server->port(), session->log);
   if (clocked) clocked->start();
   if (device) device->start();
 
@@ -264,9 +292,9 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     std::lock_guard lock(log_mutex);
     out << "versor run: " << o.patch << " — OSC on udp+tcp " << o.osc_bind << ":" << server->port()
         << (o.osc_bind == "127.0.0.1" ? " (this machine only: --osc-bind 0.0.0.0 for others)" : "")
-        << (o.osc_allow.empty() ? "" : ", allowed clients only") << "; audio "
-        << (device ? "on " + device->device().name : std::string("none (clocked)")) << ", " << rate << " Hz, blocks of "
-        << block << ", " << engine.output_channels() << " channels"
+        << (o.osc_allow.empty() ? "" : ", allowed clients only") << "; OSCQuery on http+ws " << o.osc_bind << ":"
+        << query->port() << "; audio " << (device ? "on " + device->device().name : std::string("none (clocked)"))
+        << ", " << rate << " Hz, blocks of " << block << ", " << engine.output_channels() << " channels"
         << (o.record.empty() ? "" : "; recording to " + o.record) << "\n"
         << std::flush;
   }
@@ -291,7 +319,10 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     }
   }
   if (tty) err << "\n";
-  // stop in reverse: no more OSC, the voices released, the audio run out, the file closed
+  // stop in reverse: no more OSC (OSCQuery first: its clients' packets go through the OSC thread), the
+  // voices released, the audio run out, the file closed
+  mdns.reset();
+  query->stop();
   server->stop();
   rendering = false;
   render.join();

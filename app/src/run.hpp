@@ -1,7 +1,9 @@
 // `versor run PATCH --headless`: the live server without a window — the patch's Scene stepped at its frame
 // rate and heard through the audio device (PortAudio: --device, --host-api) or, with --audio none, a
 // clocked thread that renders every block on time with no sound hardware; the OSC server (docs/osc.md:
-// UDP and TCP on --osc-port, bound to --osc-bind, 127.0.0.1 unless told otherwise, an optional allow-list);
+// UDP and TCP on --osc-port, bound to --osc-bind, 127.0.0.1 unless told otherwise, an optional allow-list;
+// OSCQuery — the address space as JSON over HTTP, values over a WebSocket — on --oscquery-port, advertised
+// over mDNS);
 // hot reload; recording (--record FILE, and /record/start, /record/stop). SIGINT or SIGTERM stops it
 // cleanly (the recording finalised, every port closed, exit 0). A port in use, a missing device or a bad
 // patch is one message and exit 1.
@@ -21,6 +23,8 @@ struct RunOptions {
   std::string audio = "device";  // or "none"
   std::string device, host_api;  // default: the patch's [output]
   int osc_port = 57130;
+  int oscquery_port = 57131;  // HTTP and WebSocket (docs/osc.md, OSCQuery); 0: any free port
+  bool no_mdns = false;
   std::string osc_bind = "127.0.0.1";
   std::vector<std::string> osc_allow;
   std::string record;

@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -51,6 +52,9 @@ struct Server::Impl {
   std::atomic<bool> running{false};
   std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(65536);
   std::vector<Outbox::Packet> out;
+  std::mutex injected_mutex;
+  std::vector<std::pair<std::string, Peer>> injected, injected_now;
+  std::function<void(Peer, const std::string&)>* external = nullptr;
 
   Impl(ServerOptions o, Dispatcher& d, Outbox& ob, Shared& s, ServerCounters& c)
       : options(std::move(o)), dispatcher(d), outbox(ob), shared(s), counters(c) {}
@@ -139,6 +143,10 @@ struct Server::Impl {
   }
 
   void reply(Peer id, const std::string& bytes) {
+    if (id >= external_peers) {
+      if (*external) (*external)(id, bytes);  // the other transport limits its own replies
+      return;
+    }
     if (id < 0 || static_cast<std::size_t>(id) >= peers.size() || !peers[static_cast<std::size_t>(id)].live) return;
     PeerInfo& p = peers[static_cast<std::size_t>(id)];
     const auto now = Clock::now();
@@ -288,6 +296,13 @@ struct Server::Impl {
       }
       if (fds[1].revents & POLLIN) read_udp();
       if (fds[2].revents & POLLIN) accept_tcp();
+      {
+        std::lock_guard lock(injected_mutex);
+        injected_now.swap(injected);
+      }
+      for (const auto& [bytes, peer] : injected_now)
+        dispatcher.packet({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()}, peer);
+      injected_now.clear();
       for (std::size_t k = 3; k < fds.size(); ++k)
         if (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) read_tcp(ids[k - 3]);
       dispatcher.pump(engine_now());
@@ -362,9 +377,22 @@ Server::Server(ServerOptions options, Dispatcher& dispatcher, Outbox& outbox, Sh
   });
   dispatcher.on_notify = [this](Peer p, bool on, int port) { return impl_->notify(p, on, port); };
   m.engine_now = [&dispatcher] { return dispatcher.now(); };
+  m.external = &on_external;
 }
 
 Server::~Server() { stop(); }
+
+bool Server::inject(std::string bytes, Peer from) {
+  if (!impl_) return false;
+  {
+    std::lock_guard lock(impl_->injected_mutex);
+    if (impl_->injected.size() >= 4096) return false;
+    impl_->injected.emplace_back(std::move(bytes), from);
+  }
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const auto r = ::write(impl_->wake, &one, sizeof one);
+  return true;
+}
 
 void Server::start() {
   Impl& m = *impl_;

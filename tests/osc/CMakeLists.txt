@@ -5,9 +5,10 @@
 if(NOT TARGET versor_osc)
   return()
 endif()
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 file(GLOB osc_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(osc_tests ${osc_test_sources})
-target_link_libraries(osc_tests PRIVATE versor::osc GTest::gtest_main)
+target_link_libraries(osc_tests PRIVATE versor::osc GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(osc_tests PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VERSOR_OSC_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(osc_tests DISCOVERY_TIMEOUT 60)
@@ -23,6 +24,18 @@ if(VERSOR_SYSTEM_PYTHON AND VERSOR_OSCSEND AND VERSOR_OSCDUMP)
       ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(osc.${t} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   endforeach()
+  # OSCQuery read by curl and Debian's python3-websockets (the Makefile's packages)
+  find_program(VERSOR_CURL curl)
+  execute_process(COMMAND ${VERSOR_SYSTEM_PYTHON} -c "import websockets" RESULT_VARIABLE versor_no_websockets
+    OUTPUT_QUIET ERROR_QUIET)
+  if(VERSOR_CURL AND versor_no_websockets EQUAL 0)
+    add_test(NAME osc.oscquery_end_to_end COMMAND ${VERSOR_SYSTEM_PYTHON}
+      ${CMAKE_CURRENT_SOURCE_DIR}/oscquery_end_to_end.py $<TARGET_FILE:versor>
+      ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(osc.oscquery_end_to_end PROPERTIES TIMEOUT 120)
+  else()
+    message(STATUS "osc.oscquery_end_to_end left out: it needs curl and python3-websockets")
+  endif()
 endif()
 
 # The libFuzzer target of the decoder and dispatcher, only with clang (not part of the default build; the

@@ -1,6 +1,6 @@
 # The server as a process, for the tests that drive it with real clients: started on a free port, its
 # banner awaited, and always stopped (a context manager: SIGTERM, then SIGKILL if it hangs).
-import os, signal, socket, subprocess, sys, time
+import os, re, signal, socket, subprocess, sys, time
 
 
 def free_port():
@@ -27,7 +27,11 @@ def port_closed(port):
 class Server:
     def __init__(self, versor, patch, *extra):
         self.port = free_port()
-        self.args = [versor, "run", patch, "--headless", "--audio", "none", "--quiet", "--osc-port", str(self.port), *extra]
+        # OSCQuery on any free port (the banner says which), no mDNS: tests running side by side never clash
+        self.args = [versor, "run", patch, "--headless", "--audio", "none", "--quiet", "--osc-port", str(self.port),
+                     "--oscquery-port", "0", "--no-mdns", *extra]
+        self.query_port = None
+        self.banner = ""
         self.proc = None
         self.code = None
 
@@ -37,6 +41,9 @@ class Server:
         if "OSC on udp+tcp" not in line:
             self.proc.kill()
             raise RuntimeError("the server did not start: " + line + self.proc.stderr.read())
+        self.banner = line
+        m = re.search(r"OSCQuery on http\+ws [0-9.]+:([0-9]+)", line)
+        self.query_port = int(m.group(1)) if m else None
         return self
 
     def stop(self, timeout=15):

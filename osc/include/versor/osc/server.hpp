@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -50,6 +51,14 @@ class Server {
   void stop();
   [[nodiscard]] int port() const noexcept { return port_; }
   [[nodiscard]] const ServerCounters& counters() const noexcept { return counters_; }
+
+  // Peers of another transport (the OSCQuery WebSocket, oscquery_server.hpp) are numbered from here up:
+  // their packets come through inject (any thread; dispatched on the OSC thread as a UDP packet is) and
+  // the replies to them go to on_external (called on the OSC thread; set before start). False when 4096
+  // injected packets already wait (the OSC thread far behind): the packet is not taken.
+  static constexpr Peer external_peers = 1 << 20;
+  [[nodiscard]] bool inject(std::string bytes, Peer from);
+  std::function<void(Peer, const std::string&)> on_external;
   // Parses an allow-list entry; false when it is not an IPv4 address or a.b.c.d/n.
   [[nodiscard]] static bool parse_allow(const std::string& entry, std::uint32_t& address, std::uint32_t& mask);
 
