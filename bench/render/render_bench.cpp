@@ -1,6 +1,7 @@
 // render_bench: what a frame of the picture costs on this machine's GL (llvmpipe in CI). A frame is:
-// the draw list made from the moved elements, drawn offscreen at 1280×720 (4× MSAA, resolved, read
-// back) and handed to the PNG writer, whose thread encodes and writes it while the next frame renders.
+// the draw list made from the moved elements (rounds cut by their projected size), drawn offscreen at
+// 1280×720 (one sample, analytic antialiasing; or 4× MSAA, resolved), read back and handed to the PNG
+// writer, whose two threads encode and write it while the next frame renders.
 // The writer's queue is drained at the end of each timed run, so encoding counts in the frame rate.
 //     render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -46,8 +47,8 @@ struct Elements {
     }
   }
   // every element turned by the frame's rotor, then drawn
-  void draw(render::DrawList& out, const Rot& r) const {
-    const render::Style s{.segments = 48, .extent = 0.5};
+  void draw(render::DrawList& out, const Rot& r, const render::Detail& detail = {}) const {
+    const render::Style s{.segments = 48, .extent = 0.5, .detail = detail};
     for (const auto& x : circles) render::draw(out, x.spin(r), s);
     for (const auto& x : pairs) render::draw(out, x.spin(r), s);
     for (const auto& x : points) render::draw(out, x.spin(r), s);
@@ -58,24 +59,28 @@ struct Elements {
 
 const std::filesystem::path folder = std::filesystem::temp_directory_path() / "versor_render_bench";
 
-void frames(benchmark::State& state, const std::function<void(render::DrawList&, int)>& make) {
+// Arguments: samples a pixel, PNG threads (0: no PNG at all, the picture is only read back), segments
+// of rounds by projected size (1) or fixed (0).
+void frames(benchmark::State& state, const std::function<void(render::DrawList&, int, const render::Detail&)>& make) {
   std::string why;
   if (!render::offscreen_available(&why)) {
     state.SkipWithError(why.c_str());
     return;
   }
+  const int samples = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
   std::filesystem::create_directories(folder);
-  render::Offscreen screen(1280, 720);
+  render::Offscreen screen(1280, 720, samples);
   const auto camera = render::Camera::look_at(Vec(0, 2, 12), Vec(0, 0, 0));
+  const render::Detail detail = state.range(2) ? camera.detail(720) : render::Detail{};
   render::DrawList list;
   render::Image image;
-  render::PngWriter writer(4);
+  render::PngWriter writer(4, std::max(1, threads));
   int frame = 0;
   for (auto _ : state) {
     list.clear();
-    make(list, frame);
+    make(list, frame, detail);
     screen.render(list, camera, {0, 0, 0, 1}, image);
-    writer.push(folder / ("frame" + std::to_string(frame % 8) + ".png"), image);
+    if (threads > 0) writer.push(folder / ("frame" + std::to_string(frame % 8) + ".png"), image);
     ++frame;
   }
   writer.finish();  // the encoding of the last frames belongs to the run
@@ -85,15 +90,25 @@ void frames(benchmark::State& state, const std::function<void(render::DrawList&,
 
 void BM_Frame1000Elements(benchmark::State& state) {
   const Elements e(1000);
-  frames(state, [&](render::DrawList& list, int k) { e.draw(list, Gen::rot(Vec(0, 1, 0), 0.01 * k)); });
+  frames(state, [&](render::DrawList& list, int k, const render::Detail& d) {
+    e.draw(list, Gen::rot(Vec(0, 1, 0), 0.01 * k), d);
+  });
 }
-BENCHMARK(BM_Frame1000Elements)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+// {samples, PNG threads, detail}: the fast path first, then each saving undone alone
+BENCHMARK(BM_Frame1000Elements)
+    ->Args({1, 2, 1})
+    ->Args({4, 2, 1})
+    ->Args({1, 2, 0})
+    ->Args({1, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3);
 
 void BM_Frame10000MovingPoints(benchmark::State& state) {
   std::vector<Vec> base;
   for (int k = 0; k < 10000; ++k)
     base.emplace_back(4 * std::sin(0.37 * k), 3 * std::cos(0.91 * k), 2 * std::sin(1.3 * k));
-  frames(state, [&](render::DrawList& list, int f) {
+  frames(state, [&](render::DrawList& list, int f, const render::Detail&) {
     const double t = f / 60.0;
     for (std::size_t k = 0; k < base.size(); ++k) {
       const Vec& p = base[k];
@@ -101,21 +116,48 @@ void BM_Frame10000MovingPoints(benchmark::State& state) {
     }
   });
 }
-BENCHMARK(BM_Frame10000MovingPoints)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3);
+BENCHMARK(BM_Frame10000MovingPoints)
+    ->Args({1, 2, 1})
+    ->Args({4, 2, 1})
+    ->Args({1, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3);
+
+// One 1280×720 frame of the 1,000 elements encoded as PNG (the writer thread's work), and its size.
+void BM_EncodePng(benchmark::State& state) {
+  std::string why;
+  if (!render::offscreen_available(&why)) {
+    state.SkipWithError(why.c_str());
+    return;
+  }
+  render::Offscreen screen(1280, 720);
+  const auto camera = render::Camera::look_at(Vec(0, 2, 12), Vec(0, 0, 0));
+  render::DrawList list;
+  Elements(1000).draw(list, Gen::rot(Vec(0, 1, 0), 0.3), camera.detail(720));
+  const auto image = screen.render(list, camera, {0, 0, 0, 1});
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = render::encode_png(image).size();
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond);
 
 // The element layer alone (no GL): 1,000 elements into a draw list.
+// Argument: segments by projected size (1) or fixed (0).
 void BM_DrawList1000Elements(benchmark::State& state) {
   const Elements e(1000);
+  const auto camera = render::Camera::look_at(Vec(0, 2, 12), Vec(0, 0, 0));
+  const render::Detail detail = state.range(0) ? camera.detail(720) : render::Detail{};
   render::DrawList list;
   int k = 0;
   for (auto _ : state) {
     list.clear();
-    e.draw(list, Gen::rot(Vec(0, 1, 0), 0.01 * k++));
+    e.draw(list, Gen::rot(Vec(0, 1, 0), 0.01 * k++), detail);
     benchmark::DoNotOptimize(list.lines.data());
   }
   state.counters["segments"] = static_cast<double>(list.segment_count());
 }
-BENCHMARK(BM_DrawList1000Elements)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DrawList1000Elements)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -75,3 +75,12 @@ Camera interpolate(const Camera& a, const Camera& b, double t) noexcept {
 }
 
 }  // namespace versor::render
+
+namespace versor::render {
+
+Detail Camera::detail(int height, double pixels) const noexcept {
+  const cga::Vec p = frame.pos();
+  return Detail{{p[0], p[1], p[2]}, 0.5 * height / std::tan(0.5 * fov * std::numbers::pi / 180), pixels};
+}
+
+}  // namespace versor::render

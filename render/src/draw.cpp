@@ -52,7 +52,9 @@ std::pair<Vec, Vec> plane_axes(const Vec& n) noexcept {
 }
 
 // A sphere of centre c and radius r: parallels and meridians, or shaded triangles.
-void sphere(DrawList& out, const Vec& c, double r, const Style& style, bool imaginary) {
+void sphere(DrawList& out, const Vec& c, double r, const Style& style_in, bool imaginary) {
+  Style style = style_in;
+  style.segments = segments_for(style_in, c, r);
   const int n = std::max(8, style.segments / 2);
   Style s = style;
   if (imaginary) s.color = dimmed(style);
@@ -135,6 +137,16 @@ void segment(DrawList& out, const Vec& a, const Vec& b, const Style& style, bool
     const double s = static_cast<double>(2 * k) / (2 * n - 1), e = static_cast<double>(2 * k + 1) / (2 * n - 1);
     out.line(at(a + s * (b - a)), at(a + e * (b - a)), style.color, style.line_width);
   }
+}
+
+int segments_for(const Style& style, const Vec& c, double r) noexcept {
+  const int most = std::max(8, style.segments);
+  const Detail& d = style.detail;
+  if (!(d.focal > 0) || !(d.pixels > 0)) return most;
+  const double distance = ga::norm(c - Vec(d.eye[0], d.eye[1], d.eye[2])) - r;
+  if (!(distance > 1e-9)) return most;  // the camera inside it: as fine as allowed
+  const double n = std::ceil(2 * pi * d.focal * r / (d.pixels * distance));
+  return n >= most ? most : std::max(8, static_cast<int>(n));
 }
 
 void polyline(DrawList& out, const std::vector<Vec>& p, const Style& style, bool closed, bool dashed) {
@@ -226,7 +238,8 @@ void draw(DrawList& out, const Cir& x, const Style& style) {
   const double rho2 = Round::size(x);
   if (negligible_size(rho2, centre) || !std::isfinite(rho2)) return void(++out.skipped.zero_size);
   const bool imaginary = rho2 < 0;
-  const int n = imaginary ? std::max(4, style.dashes) * 2 : std::max(8, style.segments);
+  const int n =
+      imaginary ? std::max(4, style.dashes) * 2 : std::max(8, segments_for(style, centre, std::sqrt(std::abs(rho2))));
   std::vector<Vec> ring(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const auto p = Round::point_checked(x, 2 * pi * k / n);
@@ -355,10 +368,15 @@ bool draw(DrawList& out, const runtime::Value& v, const Style& style) {
   if (s == sets::Drv) return draw(out, v.to<sets::Drv>(), style), true;
   if (s == sets::Tnv) return draw(out, v.to<sets::Tnv>(), style), true;
   if (s == sets::Vec) return draw(out, v.to<sets::Vec>(), style), true;
-  if (s == sets::Mot || s == sets::Rot || s == sets::Trs) return draw(out, v.to<sets::Mot>(), 1.0, style), true;
+  if (s == sets::Mot || s == sets::Rot || s == sets::Trs)
+    return draw(out, v.to<sets::Mot>(), style.frame_size, style), true;
   // a subset of a named type's blades (a point whose no part vanished, a bivector): read as the smallest
   // type that holds it, grade by grade
   const auto within = [s](ga::BladeSet t) { return (s & ~t) == 0; };
+  // a product of motors (trs(…) * mot(…)) keeps only the motor blades it reaches: with its scalar part
+  // (bit 0, the blade of mask 0) and a blade beyond it, it is still a versor, drawn as the frame it places
+  if (within(sets::Mot) && (s & 1) != 0 && (s & ~ga::BladeSet{1}) != 0)
+    return draw(out, v.to<sets::Mot>(), style.frame_size, style), true;
   if (within(sets::Dlp) && !within(sets::Vec)) return draw(out, v.to<sets::Dlp>(), style), true;
   if (within(sets::Pnt)) return draw(out, v.to<sets::Pnt>(), style), true;
   if (within(sets::Drv)) return draw(out, v.to<sets::Drv>(), style), true;

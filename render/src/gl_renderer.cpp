@@ -1,10 +1,13 @@
-// The GL layer (gl_renderer.hpp): three programs (lines, points, triangles) over one vertex layout.
+// The GL layer (gl_renderer.hpp): three programs — triangles from vertex attributes; lines and points
+// pulled from a buffer texture of the same vertices and drawn as antialiased quads.
 #include "versor/render/gl_renderer.hpp"
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "versor/render/offscreen.hpp"
 
@@ -14,80 +17,92 @@ namespace {
 constexpr const char* vertex_shader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec4 color;
-layout(location = 2) in float size;
 uniform mat4 view_projection;
 out vec4 v_color;
-out float v_size;
 void main() {
   gl_Position = view_projection * vec4(position, 1.0);
   v_color = color;
-  v_size = size;
 }
 )";
 
-// A segment clipped at the near plane (z = −w in clip space), then widened to a quad `size` px across.
-constexpr const char* line_geometry = R"(#version 330 core
-layout(lines) in;
-layout(triangle_strip, max_vertices = 4) out;
+// Segments pulled from a buffer texture (two texels a vertex: x y z r, g b a size), four corners each:
+// the segment clipped at the near plane (z = −w in clip space), then widened to a quad one pixel wider
+// than the line, so the fragment shader can antialias its edges by their distance from the centre line.
+// (Geometry shaders run on the CPU one primitive at a time in llvmpipe: this is several times faster.)
+constexpr const char* line_vertex = R"(#version 330 core
+uniform samplerBuffer vertices;
+uniform mat4 view_projection;
 uniform vec2 viewport;
-in vec4 v_color[];
-in float v_size[];
-out vec4 g_color;
+out vec4 v_color;
+out float v_across;
+out float v_half;
 void main() {
-  vec4 a = gl_in[0].gl_Position, b = gl_in[1].gl_Position;
+  int s = gl_VertexID / 4, corner = gl_VertexID % 4;
+  vec4 a0 = texelFetch(vertices, 4 * s), a1 = texelFetch(vertices, 4 * s + 1);
+  vec4 b0 = texelFetch(vertices, 4 * s + 2), b1 = texelFetch(vertices, 4 * s + 3);
+  vec4 a = view_projection * vec4(a0.xyz, 1.0), b = view_projection * vec4(b0.xyz, 1.0);
   float da = a.z + a.w, db = b.z + b.w;
-  if (da < 0.0 && db < 0.0) return;
+  if (da < 0.0 && db < 0.0) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); v_color = vec4(0.0); v_across = 0.0; v_half = 0.0; return; }
   if (da < 0.0) a = mix(a, b, da / (da - db));
   if (db < 0.0) b = mix(b, a, db / (db - da));
   vec2 sa = a.xy / a.w * viewport * 0.5, sb = b.xy / b.w * viewport * 0.5;
   vec2 d = sb - sa;
   d = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);
-  vec2 n = vec2(-d.y, d.x) * (0.5 * v_size[0]) / (viewport * 0.5);
-  g_color = v_color[0]; gl_Position = vec4(a.xy + n * a.w, a.zw); EmitVertex();
-  g_color = v_color[0]; gl_Position = vec4(a.xy - n * a.w, a.zw); EmitVertex();
-  g_color = v_color[1]; gl_Position = vec4(b.xy + n * b.w, b.zw); EmitVertex();
-  g_color = v_color[1]; gl_Position = vec4(b.xy - n * b.w, b.zw); EmitVertex();
-  EndPrimitive();
+  float half_width = 0.5 * a1.w, side = (corner % 2 == 0) ? 1.0 : -1.0;
+  float reach = half_width + 0.5;  // half a pixel of antialiasing beyond each edge
+  vec2 n = vec2(-d.y, d.x) * reach / (viewport * 0.5);
+  vec4 p = corner < 2 ? a : b;
+  gl_Position = vec4(p.xy + side * n * p.w, p.zw);
+  v_color = corner < 2 ? vec4(a0.w, a1.xyz) : vec4(b0.w, b1.xyz);
+  v_across = side * reach;
+  v_half = half_width;
 }
 )";
 
-// A point as a square `size` px across (the fragment shader keeps the disc).
-constexpr const char* point_geometry = R"(#version 330 core
-layout(points) in;
-layout(triangle_strip, max_vertices = 4) out;
+// Points pulled the same way: a square one pixel wider than the disc, kept only in front of the camera.
+constexpr const char* point_vertex = R"(#version 330 core
+uniform samplerBuffer vertices;
+uniform mat4 view_projection;
 uniform vec2 viewport;
-in vec4 v_color[];
-in float v_size[];
-out vec4 g_color;
-out vec2 g_offset;
+out vec4 v_color;
+out vec2 v_offset;
+out float v_radius;
 void main() {
-  vec4 p = gl_in[0].gl_Position;
-  if (p.z < -p.w || p.z > p.w) return;
-  vec2 r = vec2(0.5 * v_size[0]) / (viewport * 0.5) * p.w;
-  for (int k = 0; k < 4; ++k) {
-    vec2 o = vec2(k % 2 == 0 ? -1.0 : 1.0, k < 2 ? -1.0 : 1.0);
-    g_color = v_color[0];
-    g_offset = o;
-    gl_Position = vec4(p.xy + o * r, p.zw);
-    EmitVertex();
-  }
-  EndPrimitive();
+  int s = gl_VertexID / 4, corner = gl_VertexID % 4;
+  vec4 c0 = texelFetch(vertices, 2 * s), c1 = texelFetch(vertices, 2 * s + 1);
+  vec4 p = view_projection * vec4(c0.xyz, 1.0);
+  v_color = vec4(c0.w, c1.xyz);
+  v_radius = 0.5 * c1.w;
+  if (p.z < -p.w || p.z > p.w) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); v_offset = vec2(0.0); return; }
+  vec2 o = vec2(corner % 2 == 0 ? -1.0 : 1.0, corner < 2 ? -1.0 : 1.0) * (v_radius + 0.5);
+  v_offset = o;
+  gl_Position = vec4(p.xy + o / (viewport * 0.5) * p.w, p.zw);
 }
 )";
 
+// coverage = clamp(half width + ½ − |distance from the centre line|, 0, 1), in pixels
 constexpr const char* line_fragment = R"(#version 330 core
-in vec4 g_color;
-out vec4 color;
-void main() { color = g_color; }
-)";
-
-constexpr const char* point_fragment = R"(#version 330 core
-in vec4 g_color;
-in vec2 g_offset;
+in vec4 v_color;
+in float v_across;
+in float v_half;
 out vec4 color;
 void main() {
-  if (dot(g_offset, g_offset) > 1.0) discard;
-  color = g_color;
+  float coverage = clamp(v_half + 0.5 - abs(v_across), 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  color = vec4(v_color.rgb, v_color.a * coverage);
+}
+)";
+
+// coverage = clamp(radius + ½ − |offset|, 0, 1), in pixels
+constexpr const char* point_fragment = R"(#version 330 core
+in vec4 v_color;
+in vec2 v_offset;
+in float v_radius;
+out vec4 color;
+void main() {
+  float coverage = clamp(v_radius + 0.5 - length(v_offset), 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  color = vec4(v_color.rgb, v_color.a * coverage);
 }
 )";
 
@@ -138,32 +153,71 @@ GLuint program(const char* vs, const char* gs, const char* fs) {
 
 struct GlRenderer::Impl {
   GLuint lines = 0, points = 0, triangles = 0;
-  GLuint vao = 0, vbo = 0;
+  GLuint vao = 0, vbo = 0;                      // triangles: vertex attributes
+  GLuint pulled_vao = 0, tbo = 0, texture = 0;  // lines and points: a buffer texture of vertices
+  GLuint quads = 0;                             // indices 4k, 4k+1, 4k+2, 4k+2, 4k+1, 4k+3
+  std::size_t quad_capacity = 0;                // quads the index buffer holds
+  std::size_t max_texels = 0;                   // GL_MAX_TEXTURE_BUFFER_SIZE
 
-  void upload(const std::vector<Vertex>& v) const {
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    // orphan the old storage so the driver need not wait for the previous draw
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), nullptr, GL_STREAM_DRAW);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data());
+  // Orphans the old storage so the driver need not wait for the previous draw, then copies.
+  static void upload(GLenum target, GLuint buffer, const void* data, std::size_t bytes) {
+    glBindBuffer(target, buffer);
+    glBufferData(target, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_DRAW);
+    glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
   }
   static void uniforms(GLuint p, const float* vp, int width, int height) {
     glUseProgram(p);
     glUniformMatrix4fv(glGetUniformLocation(p, "view_projection"), 1, GL_FALSE, vp);
     const GLint viewport = glGetUniformLocation(p, "viewport");
     if (viewport >= 0) glUniform2f(viewport, static_cast<float>(width), static_cast<float>(height));
+    const GLint vertices = glGetUniformLocation(p, "vertices");
+    if (vertices >= 0) glUniform1i(vertices, 0);
   }
-  void pass(GLuint p, GLenum mode, const std::vector<Vertex>& v, const float* vp, int width, int height) const {
+  void triangle_pass(const std::vector<Vertex>& v, const float* vp, int width, int height) const {
     if (v.empty()) return;
+    uniforms(triangles, vp, width, height);
+    glBindVertexArray(vao);
+    upload(GL_ARRAY_BUFFER, vbo, v.data(), v.size() * sizeof(Vertex));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+  }
+  void ensure_quads(std::size_t n) {
+    if (n <= quad_capacity) return;
+    quad_capacity = std::max<std::size_t>(n, 2 * quad_capacity);
+    std::vector<GLuint> index(6 * quad_capacity);
+    for (std::size_t k = 0; k < quad_capacity; ++k) {
+      const auto q = static_cast<GLuint>(4 * k);
+      const GLuint corners[6] = {q, q + 1, q + 2, q + 2, q + 1, q + 3};
+      std::copy(corners, corners + 6, index.begin() + static_cast<std::ptrdiff_t>(6 * k));
+    }
+    glBindVertexArray(pulled_vao);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quads);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index.size() * sizeof(GLuint)), index.data(),
+                 GL_STATIC_DRAW);
+  }
+  // n primitives of `per` vertices each (2 for a segment, 1 for a point) drawn as quads, in pieces the
+  // buffer texture can hold.
+  void pulled_pass(GLuint p, const std::vector<Vertex>& v, std::size_t per, const float* vp, int width, int height) {
+    if (v.empty()) return;
+    const std::size_t n = v.size() / per;
     uniforms(p, vp, width, height);
-    upload(v);
-    glDrawArrays(mode, 0, static_cast<GLsizei>(v.size()));
+    ensure_quads(std::min<std::size_t>(n, max_texels / (2 * per)));
+    glBindVertexArray(pulled_vao);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    const std::size_t piece = max_texels / (2 * per);
+    for (std::size_t at = 0; at < n; at += piece) {
+      const std::size_t count = std::min(piece, n - at);
+      upload(GL_TEXTURE_BUFFER, tbo, v.data() + at * per, count * per * sizeof(Vertex));
+      glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, tbo);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(6 * count), GL_UNSIGNED_INT, nullptr);
+    }
   }
 };
 
 GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {
   Impl& g = *impl_;
-  g.lines = program(vertex_shader, line_geometry, line_fragment);
-  g.points = program(vertex_shader, point_geometry, point_fragment);
+  g.lines = program(line_vertex, nullptr, line_fragment);
+  g.points = program(point_vertex, nullptr, point_fragment);
   g.triangles = program(vertex_shader, nullptr, triangle_fragment);
   glGenVertexArrays(1, &g.vao);
   glGenBuffers(1, &g.vbo);
@@ -172,21 +226,32 @@ GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {
   constexpr GLsizei stride = sizeof(Vertex);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, x)));
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, r)));
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, size)));
-  for (GLuint k = 0; k < 3; ++k) glEnableVertexAttribArray(k);
+  for (GLuint k = 0; k < 2; ++k) glEnableVertexAttribArray(k);
+  glGenVertexArrays(1, &g.pulled_vao);
+  glGenBuffers(1, &g.tbo);
+  glGenBuffers(1, &g.quads);
+  glGenTextures(1, &g.texture);
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  g.max_texels = static_cast<std::size_t>(std::max(texels, 65536));
+  glBindVertexArray(0);
 }
 
 GlRenderer::~GlRenderer() {
   Impl& g = *impl_;
   glDeleteBuffers(1, &g.vbo);
+  glDeleteBuffers(1, &g.tbo);
+  glDeleteBuffers(1, &g.quads);
+  glDeleteTextures(1, &g.texture);
   glDeleteVertexArrays(1, &g.vao);
+  glDeleteVertexArrays(1, &g.pulled_vao);
   glDeleteProgram(g.lines);
   glDeleteProgram(g.points);
   glDeleteProgram(g.triangles);
 }
 
 void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int height) {
-  const Impl& g = *impl_;
+  Impl& g = *impl_;
   // projection · view, both column-major
   const auto v = camera.view(), p = camera.projection(static_cast<double>(width) / height);
   float vp[16];
@@ -197,18 +262,17 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
       vp[4 * c + r] = s;
     }
   glViewport(0, 0, width, height);
-  glBindVertexArray(g.vao);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
   // colour blended by its alpha; the framebuffer's alpha stays opaque over an opaque background
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_TRUE);
-  g.pass(g.triangles, GL_TRIANGLES, list.triangles, vp, width, height);
-  g.pass(g.lines, GL_LINES, list.lines, vp, width, height);
-  g.pass(g.points, GL_POINTS, list.points, vp, width, height);
+  g.triangle_pass(list.triangles, vp, width, height);
+  g.pulled_pass(g.lines, list.lines, 2, vp, width, height);
+  g.pulled_pass(g.points, list.points, 1, vp, width, height);
   glDepthMask(GL_FALSE);
-  g.pass(g.triangles, GL_TRIANGLES, list.blended, vp, width, height);
+  g.triangle_pass(list.blended, vp, width, height);
   glDepthMask(GL_TRUE);
   glBindVertexArray(0);
 }

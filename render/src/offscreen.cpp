@@ -176,10 +176,12 @@ Offscreen::Offscreen(int width, int height, int samples) : impl_(std::make_uniqu
   glGenFramebuffers(1, &s.msaa_fbo);
   glGenRenderbuffers(1, &s.msaa_color);
   glGenRenderbuffers(1, &s.msaa_depth);
+  // with one sample, plain renderbuffers (a multisampled one of 1 sample may still be resolved)
+  const GLsizei drawn = s.samples > 1 ? s.samples : 0;
   glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_color);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, s.samples, GL_RGBA8, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, drawn, GL_RGBA8, width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, s.msaa_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, s.samples, GL_DEPTH_COMPONENT24, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, drawn, GL_DEPTH_COMPONENT24, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, s.msaa_fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.msaa_color);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s.msaa_depth);
@@ -215,10 +217,14 @@ void Offscreen::render(const DrawList& list, const Camera& camera, const Rgba& b
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   s.gl->draw(list, camera, s.width, s.height);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolve_fbo);
-  glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolve_fbo);
+  if (s.samples > 1) {  // resolve; with one sample the picture is read where it was drawn
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolve_fbo);
+    glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolve_fbo);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
+  }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   const std::size_t row = 4 * static_cast<std::size_t>(s.width), size = row * static_cast<std::size_t>(s.height);
   s.rows.resize(size);

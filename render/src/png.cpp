@@ -29,6 +29,7 @@ void flush(png_structp) {}
 
 std::vector<unsigned char> encode_png(const Image& picture) {
   std::vector<unsigned char> out;
+  out.reserve(picture.rgba.size() / 8);  // most frames fit: no regrowth while zlib writes
   std::string error;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
   if (!png) throw RenderError("render: libpng could not start");
@@ -41,9 +42,11 @@ std::vector<unsigned char> encode_png(const Image& picture) {
   png_set_write_fn(png, &out, append, flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(picture.width), static_cast<png_uint_32>(picture.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // fixed settings: the bytes depend only on the picture (and zlib's version)
-  png_set_compression_level(png, 6);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
+  // fixed settings: the bytes depend only on the picture (and zlib's version). Level 1 and the Up
+  // filter alone: rendered pictures are mostly flat runs, which these compress nearly as well as level 6
+  // with the adaptive filters, at a fraction of the time (bench/render: BM_EncodePng).
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
   for (int y = 0; y < picture.height; ++y) {
     const std::uint8_t* src = picture.pixel(0, y);
@@ -97,7 +100,7 @@ struct PngWriter::Impl {
   bool stopping = false;
   std::string error;
   long long written = 0;
-  std::thread thread;
+  std::vector<std::thread> threads;
 
   void run() {
     std::unique_lock lock(mutex);
@@ -126,9 +129,9 @@ struct PngWriter::Impl {
   }
 };
 
-PngWriter::PngWriter(int depth) : impl_(std::make_unique<Impl>()) {
+PngWriter::PngWriter(int depth, int threads) : impl_(std::make_unique<Impl>()) {
   impl_->depth = std::max(1, depth);
-  impl_->thread = std::thread([s = impl_.get()] { s->run(); });
+  for (int k = 0; k < std::max(1, threads); ++k) impl_->threads.emplace_back([s = impl_.get()] { s->run(); });
 }
 
 PngWriter::~PngWriter() {
@@ -137,7 +140,7 @@ PngWriter::~PngWriter() {
     impl_->stopping = true;
   }
   impl_->changed.notify_all();
-  impl_->thread.join();
+  for (auto& t : impl_->threads) t.join();
 }
 
 void PngWriter::push(const std::filesystem::path& file, const Image& picture) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <versor/render/camera.hpp>
 #include <versor/render/draw.hpp>
 
 namespace {
@@ -227,6 +228,36 @@ TEST(Draw, ValuesByTheirType) {
   EXPECT_EQ(c.skipped.undrawable, 1);
   EXPECT_TRUE(render::draw(c, Value::from(Gen::rot(Vec(0, 0, 1), 0.3))));  // a rotor: its frame
   EXPECT_EQ(c.lines.size(), 30u);
+  // a product of motors keeps only the motor blades it reaches (no e123ni here): still its frame, at the
+  // translator's place, axes frame_size long
+  const auto m = versor::runtime::Value::from(Gen::trs(Vec(1, 2, 3)) * Gen::rot(Vec(0, 0, 1), 0.3));
+  render::DrawList d;
+  EXPECT_TRUE(render::draw(d, m, {.frame_size = 0.5}));
+  ASSERT_EQ(d.lines.size(), 30u);
+  EXPECT_NEAR(d.lines[0].x, 1, 1e-6);
+  EXPECT_NEAR(d.lines[0].y, 2, 1e-6);
+  EXPECT_NEAR(d.lines[0].z, 3, 1e-6);
+  const double dx = d.lines[1].x - 1, dy = d.lines[1].y - 2, dz = d.lines[1].z - 3;
+  EXPECT_NEAR(std::sqrt(dx * dx + dy * dy + dz * dz), 0.5, 1e-6);  // the x axis's shaft
+}
+
+// Rounds cut by projected size: about one segment per 4 px of the projected circumference, 8 at least,
+// Style::segments at most — a circle of radius r at distance d from a camera of focal f pixels.
+TEST(Draw, DetailCutsRoundsByProjectedSize) {
+  const auto camera = render::Camera::look_at(Vec(0, 0, 10), Vec(0, 0, 0));
+  const render::Detail detail = camera.detail(720);
+  EXPECT_NEAR(detail.focal, 360 / std::tan(pi / 6), 1e-9);  // (h/2)/tan(fov/2), fov 60°
+  const render::Style s{.segments = 96, .detail = detail};
+  const double f = detail.focal;
+  // radius 0.5 at 10 m: 2π f 0.5 / (4 · 9.5) ≈ 51.6 → 52 segments
+  EXPECT_EQ(render::segments_for(s, Vec(0, 0, 0), 0.5), static_cast<int>(std::ceil(2 * pi * f * 0.5 / (4 * 9.5))));
+  EXPECT_EQ(render::segments_for(s, Vec(0, 0, -200), 0.1), 8);                            // far and small: the least
+  EXPECT_EQ(render::segments_for(s, Vec(0, 0, 8), 1), 96);                                // near and large: the most
+  EXPECT_EQ(render::segments_for(s, Vec(0, 0, 10), 1), 96);                               // the eye inside it
+  EXPECT_EQ(render::segments_for(render::Style{.segments = 96}, Vec(0, 0, 0), 0.5), 96);  // no detail
+  render::DrawList list;
+  render::draw(list, Cir(point(0.5, 0, 0) ^ point(0, 0.5, 0) ^ point(-0.5, 0, 0)), s);
+  EXPECT_EQ(list.segment_count(), 52u + 2u);  // the ring and its arrowhead's two strokes
 }
 
 }  // namespace

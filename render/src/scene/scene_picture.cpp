@@ -102,6 +102,7 @@ void ScenePicture::draw(DrawList& out, const scene::Scene& s) const {
     style.line_width = static_cast<float>(get(l.line_width, 1));
     style.point_size = std::max(6.0f, 4 * style.line_width);
     const auto& e = s.entity(i);
+    style.frame_size = e.size * e.placement.scale;
     switch (e.kind) {
       case scene::EntityKind::element:
         if (const runtime::Value* x = s.shape(i)) render::draw(out, *x, style);

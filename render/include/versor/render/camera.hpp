@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "versor/cga.hpp"
+#include "versor/render/draw.hpp"
 #include "versor/sim/frame.hpp"
 
 namespace versor::render {
@@ -37,6 +38,9 @@ class Camera {
   // A world point in pixels from the top left of a width × height picture, and its depth in the view
   // (metres in front of the camera); nullopt when it is not in front of the camera.
   [[nodiscard]] std::optional<std::array<double, 3>> project(const cga::Vec& p, int width, int height) const noexcept;
+
+  // The element layer's detail for a picture `height` pixels high: the eye here, f = (h/2)/tan(fov/2).
+  [[nodiscard]] Detail detail(int height, double pixels = 4) const noexcept;
 
   // One step of the frame's motion (its rates and damping).
   void step(double dt) noexcept { frame.step(dt); }

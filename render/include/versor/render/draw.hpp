@@ -25,22 +25,39 @@
 //     versor::render::draw(list, versor::runtime::Value::from(Round::dls(Vec(0, 0, 0), 0.5)), {.solid = true});
 #pragma once
 
+#include <array>
+
 #include "versor/cga.hpp"
 #include "versor/render/draw_list.hpp"
 #include "versor/runtime/value.hpp"
 
 namespace versor::render {
 
+// How finely rounds are cut for a view: a circle or a sphere's circles get about one segment per `pixels`
+// of their projected circumference, n = clamp(⌈2π f r / (pixels · (d − r))⌉, 8, Style::segments), for a
+// camera at `eye` with focal length f pixels (f = (h/2)/tan(fov/2); Camera::detail gives it) and d the
+// distance to the centre. f = 0: always Style::segments.
+struct Detail {
+  std::array<double, 3> eye{0, 0, 0};
+  double focal = 0;  // px
+  double pixels = 4;
+};
+
 struct Style {
   Rgba color{1, 1, 1, 1};
-  float line_width = 1;  // px
-  float point_size = 8;  // px
-  int segments = 96;     // of a circle (a sphere's circles, too)
-  double extent = 4;     // m: half the length of a line, half the side of a plane
-  bool solid = false;    // spheres and planes filled with triangles
-  float dim = 0.35f;     // the alpha factor of imaginary rounds
-  int dashes = 48;       // a dashed circle's dashes (a dashed segment has a sixth of them)
+  float line_width = 1;   // px
+  float point_size = 8;   // px
+  int segments = 96;      // of a circle (a sphere's circles, too)
+  double extent = 4;      // m: half the length of a line, half the side of a plane
+  bool solid = false;     // spheres and planes filled with triangles
+  float dim = 0.35f;      // the alpha factor of imaginary rounds
+  int dashes = 48;        // a dashed circle's dashes (a dashed segment has a sixth of them)
+  double frame_size = 1;  // m: the axes' length of a motor value (a Mot, Rot or Trs) drawn as a frame
+  Detail detail = {};     // segments by projected size (off by default)
 };
+
+// The segments of a round of centre c and radius r under the style's detail.
+[[nodiscard]] int segments_for(const Style& style, const cga::Vec& c, double r) noexcept;
 
 void draw(DrawList& out, const cga::Pnt& x, const Style& style = {});
 void draw(DrawList& out, const cga::Par& x, const Style& style = {});

@@ -1,10 +1,14 @@
 // The GL layer: draws a draw list (draw_list.hpp) with OpenGL 3.3 core into whatever framebuffer is
 // bound — the offscreen one (offscreen.hpp) or a window's. It knows nothing of the algebra.
 //
-// Lines are quads a line's width wide in pixels, made by a geometry shader from each segment after it
-// is clipped at the near plane (so wide lines do not depend on glLineWidth, which core profiles limit to
-// 1 px); points are discs of their diameter in pixels. The order: opaque triangles, lines, points (all
-// depth-tested and writing depth), then translucent triangles depth-tested without writing depth.
+// Lines are quads a line's width wide in pixels, each segment clipped at the near plane and widened in
+// the vertex shader from a buffer texture of the list's vertices (four corners a segment, no geometry
+// shader: llvmpipe runs those one primitive at a time on the calling thread), so wide lines do not depend
+// on glLineWidth (core profiles limit it to 1 px); points are discs of their diameter in pixels. Both are
+// antialiased analytically, the quad half a pixel wider than the shape on each side:
+//     coverage = clamp(w/2 + ½ − |distance from the centre line|, 0, 1)    (a disc: r + ½ − |offset|)
+// multiplies the alpha, so one sample a pixel gives smooth edges. The order: opaque triangles, lines,
+// points (all depth-tested and writing depth), then translucent triangles depth-tested without writing depth.
 //
 //     versor::render::GlRenderer gl;            // needs a current OpenGL 3.3 core context
 //     gl.draw(list, camera, 1280, 720);         // into the bound framebuffer's viewport

@@ -1,6 +1,7 @@
 // Offscreen pictures without a window or an X server: an EGL context on Mesa's surfaceless platform
 // (EGL_MESA_platform_surfaceless, else the first device of EGL_EXT_platform_device), OpenGL 3.3 core,
-// drawing into a multisampled framebuffer that is resolved and read back as RGBA rows, top row first.
+// drawing into a framebuffer of one sample a pixel (lines and points antialiased analytically: the
+// fast path) or a multisampled one that is resolved, read back as RGBA rows, top row first.
 // With the same draw list and camera the bytes are the same on every run: llvmpipe rasterises in fixed
 // tiles and its threads only split the tiles, and LP_NUM_THREADS is pinned (when unset) so the build of
 // its shaders and its scheduling never depend on the machine's load.
@@ -42,8 +43,9 @@ inline constexpr int min_side = 16, max_side = 8192;
 class Offscreen {
  public:
   // An EGL context of its own (current on the calling thread, which must do all of this object's work),
-  // a width × height framebuffer with `samples` samples a pixel (1: no multisampling).
-  Offscreen(int width, int height, int samples = 4);
+  // a width × height framebuffer with `samples` samples a pixel (1: no multisampling; 4 smooths the
+  // edges of triangles too, at about four times the fill and a resolve).
+  Offscreen(int width, int height, int samples = 1);
   ~Offscreen();
   Offscreen(const Offscreen&) = delete;
   Offscreen& operator=(const Offscreen&) = delete;

@@ -1,10 +1,11 @@
-// PNG files of pictures (libpng): 8-bit RGB (the pictures are opaque), zlib level 6, the adaptive row
-// filters, no time stamp or text chunk — the same picture gives the same bytes on every run.
-// PngWriter encodes on a thread of its own, so the render loop only hands frames over: push() copies
-// the picture into one of `depth` buffers and waits only when all of them are still being written.
+// PNG files of pictures (libpng): 8-bit RGB (the pictures are opaque), zlib level 1, the Up row filter,
+// no time stamp or text chunk — the same picture gives the same bytes on every run.
+// PngWriter encodes on threads of its own, so the render loop only hands frames over: push() copies
+// the picture into one of `depth` buffers and waits only when all of them are still being written;
+// `threads` encoders take the queued frames in turn (each frame is its own file, so order is free).
 //
 //     versor::render::write_png("still.png", picture);               // throws RenderError on failure
-//     versor::render::PngWriter writer(4);
+//     versor::render::PngWriter writer(4, 2);
 //     writer.push("frames/000001.png", picture);      // from one thread; returns once the picture is queued
 //     writer.finish();                                               // all written; throws the first error
 #pragma once
@@ -26,7 +27,7 @@ void write_png(const std::filesystem::path& file, const Image& picture);
 
 class PngWriter {
  public:
-  explicit PngWriter(int depth = 4);
+  explicit PngWriter(int depth = 4, int threads = 1);
   ~PngWriter();  // finishes what is queued (errors then are dropped: call finish() to see them)
   PngWriter(const PngWriter&) = delete;
   PngWriter& operator=(const PngWriter&) = delete;
