@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   versor::app::StillOptions still_options;
   render->add_option("--still", still_options.time, "one picture at this time (s), to --out FILE.png");
   render->add_option("--size", still_options.size, "the picture's WxH (default: the patch's [render] size)");
+  render->add_flag("--names", still_options.names, "label every entity of the still with its name");
 #endif
 #endif
 

@@ -30,6 +30,7 @@ int run_still(const StillOptions& options, std::ostream& out, std::ostream& err)
   render::StillOptions o;
   o.time = options.time;
   o.out = options.out;
+  o.names = options.names;
   if (options.out.empty()) {
     err << "versor render: --still needs --out FILE.png\n";
     return 1;

@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "versor/render/offscreen.hpp"
+#include "versor/render/text.hpp"
 
 namespace versor::render {
 namespace {
@@ -106,6 +108,33 @@ void main() {
 }
 )";
 
+// Labels: quads in pixels from the top left, the atlas's coverage as alpha.
+constexpr const char* text_vertex = R"(#version 330 core
+layout(location = 0) in vec2 pixel;
+layout(location = 1) in vec2 texel;
+layout(location = 2) in vec4 color;
+uniform vec2 viewport;
+out vec2 v_texel;
+out vec4 v_color;
+void main() {
+  gl_Position = vec4(2.0 * pixel.x / viewport.x - 1.0, 1.0 - 2.0 * pixel.y / viewport.y, 0.0, 1.0);
+  v_texel = texel;
+  v_color = color;
+}
+)";
+
+constexpr const char* text_fragment = R"(#version 330 core
+uniform sampler2D atlas;
+in vec2 v_texel;
+in vec4 v_color;
+out vec4 color;
+void main() {
+  float coverage = texture(atlas, v_texel).r;
+  if (coverage <= 0.0) discard;
+  color = vec4(v_color.rgb, v_color.a * coverage);
+}
+)";
+
 constexpr const char* triangle_fragment = R"(#version 330 core
 in vec4 v_color;
 out vec4 color;
@@ -152,7 +181,11 @@ GLuint program(const char* vs, const char* gs, const char* fs) {
 }  // namespace
 
 struct GlRenderer::Impl {
-  GLuint lines = 0, points = 0, triangles = 0;
+  GLuint lines = 0, points = 0, triangles = 0, text = 0;
+  GLuint text_vao = 0, text_vbo = 0, atlas_texture = 0;
+  std::unique_ptr<GlyphAtlas> atlas;  // made when the first label is drawn
+  std::uint64_t atlas_uploaded = 0;   // the atlas version the texture holds
+  std::vector<float> text_vertices;
   GLuint vao = 0, vbo = 0;                      // triangles: vertex attributes
   GLuint pulled_vao = 0, tbo = 0, texture = 0;  // lines and points: a buffer texture of vertices
   GLuint quads = 0;                             // indices 4k, 4k+1, 4k+2, 4k+2, 4k+1, 4k+3
@@ -194,6 +227,48 @@ struct GlRenderer::Impl {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index.size() * sizeof(GLuint)), index.data(),
                  GL_STATIC_DRAW);
   }
+  // The labels over everything: each anchored at its pixel (a world point projected by the camera, or
+  // pixels from the top left), its baseline starting a third of its height right of and above it.
+  void text_pass(const std::vector<Label>& labels, const Camera& camera, int width, int height) {
+    if (labels.empty()) return;
+    if (!atlas) atlas = std::make_unique<GlyphAtlas>();
+    text_vertices.clear();
+    for (const Label& l : labels) {
+      double x = l.at[0], y = l.at[1];
+      if (!l.screen) {
+        const auto p = camera.project(cga::Vec(l.at[0], l.at[1], l.at[2]), width, height);
+        if (!p || (*p)[2] < camera.near) continue;
+        x = (*p)[0];
+        y = (*p)[1];
+      }
+      const float k = l.pixels / 3;
+      for (const GlyphQuad& q : atlas->layout(l.text, l.pixels, static_cast<float>(x) + k, static_cast<float>(y) - k)) {
+        const float corners[6][4] = {{q.x0, q.y0, q.u0, q.v0}, {q.x1, q.y0, q.u1, q.v0}, {q.x0, q.y1, q.u0, q.v1},
+                                     {q.x0, q.y1, q.u0, q.v1}, {q.x1, q.y0, q.u1, q.v0}, {q.x1, q.y1, q.u1, q.v1}};
+        for (const auto& c : corners)
+          text_vertices.insert(text_vertices.end(),
+                               {c[0], c[1], c[2], c[3], l.color.r, l.color.g, l.color.b, l.color.a});
+      }
+    }
+    if (text_vertices.empty()) return;
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, atlas_texture);
+    if (atlas_uploaded != atlas->version()) {
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->side(), atlas->side(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                   atlas->image().data());
+      atlas_uploaded = atlas->version();
+    }
+    glUseProgram(text);
+    glUniform2f(glGetUniformLocation(text, "viewport"), static_cast<float>(width), static_cast<float>(height));
+    glUniform1i(glGetUniformLocation(text, "atlas"), 1);
+    glBindVertexArray(text_vao);
+    upload(GL_ARRAY_BUFFER, text_vbo, text_vertices.data(), text_vertices.size() * sizeof(float));
+    glDisable(GL_DEPTH_TEST);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(text_vertices.size() / 8));
+    glEnable(GL_DEPTH_TEST);
+    glActiveTexture(GL_TEXTURE0);
+  }
   // n primitives of `per` vertices each (2 for a segment, 1 for a point) drawn as quads, in pieces the
   // buffer texture can hold.
   void pulled_pass(GLuint p, const std::vector<Vertex>& v, std::size_t per, const float* vp, int width, int height) {
@@ -219,6 +294,22 @@ GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {
   g.lines = program(line_vertex, nullptr, line_fragment);
   g.points = program(point_vertex, nullptr, point_fragment);
   g.triangles = program(vertex_shader, nullptr, triangle_fragment);
+  g.text = program(text_vertex, nullptr, text_fragment);
+  glGenVertexArrays(1, &g.text_vao);
+  glGenBuffers(1, &g.text_vbo);
+  glGenTextures(1, &g.atlas_texture);
+  glBindTexture(GL_TEXTURE_2D, g.atlas_texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // glyphs are drawn at their own size
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindVertexArray(g.text_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.text_vbo);
+  constexpr GLsizei text_stride = 8 * sizeof(float);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, text_stride, nullptr);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, text_stride, reinterpret_cast<void*>(2 * sizeof(float)));
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, text_stride, reinterpret_cast<void*>(4 * sizeof(float)));
+  for (GLuint k = 0; k < 3; ++k) glEnableVertexAttribArray(k);
   glGenVertexArrays(1, &g.vao);
   glGenBuffers(1, &g.vbo);
   glBindVertexArray(g.vao);
@@ -248,6 +339,10 @@ GlRenderer::~GlRenderer() {
   glDeleteProgram(g.lines);
   glDeleteProgram(g.points);
   glDeleteProgram(g.triangles);
+  glDeleteProgram(g.text);
+  glDeleteBuffers(1, &g.text_vbo);
+  glDeleteVertexArrays(1, &g.text_vao);
+  glDeleteTextures(1, &g.atlas_texture);
 }
 
 void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int height) {
@@ -273,6 +368,7 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   g.pulled_pass(g.points, list.points, 1, vp, width, height);
   glDepthMask(GL_FALSE);
   g.triangle_pass(list.blended, vp, width, height);
+  g.text_pass(list.labels, camera, width, height);
   glDepthMask(GL_TRUE);
   glBindVertexArray(0);
 }

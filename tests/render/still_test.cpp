@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <versor/render/png.hpp>
 #include <versor/render/scene_picture.hpp>
 #include <versor/render/still.hpp>
+#include <versor/render/text.hpp>
 #include <versor/scene/patch.hpp>
 
 namespace {
@@ -116,6 +118,35 @@ TEST(Still, RendersThePatchInItsColours) {
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   (void)render::render_still(p, {.time = 0.5, .width = 160, .height = 120, .out = folder / "b.png"});
   EXPECT_EQ(bytes(folder / "a.png"), bytes(folder / "b.png"));
+  fs::remove_all(folder);
+}
+
+// With names, the entity's name appears by its anchor (the ring's centre: the picture's middle), in its
+// colour, and nowhere else: the pixels that differ from the still without names lie in the label's box.
+TEST(Still, NamesLabelEntitiesAtTheirAnchors) {
+  std::string why;
+  if (!render::offscreen_available(&why)) GTEST_SKIP() << "no EGL device: " << why;
+  if (!fs::exists(render::default_font)) GTEST_SKIP() << "no font at " << render::default_font;
+  const auto p = parse(ring);
+  const auto folder = fs::temp_directory_path() / "versor_still_names";
+  fs::create_directories(folder);
+  (void)render::render_still(p, {.width = 320, .height = 240, .out = folder / "plain.png"});
+  (void)render::render_still(p, {.width = 320, .height = 240, .out = folder / "named.png", .names = true});
+  const auto a = render::read_png(folder / "plain.png"), b = render::read_png(folder / "named.png");
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x)
+      if (std::memcmp(a.pixel(x, y), b.pixel(x, y), 3) != 0) {
+        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+        EXPECT_GE(b.pixel(x, y)[0], b.pixel(x, y)[1]) << "the label is in the ring's red";
+      }
+  ASSERT_GE(x1, 0) << "no label drawn";
+  render::GlyphAtlas atlas;
+  const double k = 16.0 / 3, width = atlas.width("ring", 16);
+  EXPECT_GE(x0, 160 + k - 1);
+  EXPECT_LE(x1 + 1, 160 + k + width + 1);
+  EXPECT_GE(y0, 120 - k - 16);            // no taller than the font's height above the baseline
+  EXPECT_LE(y1 + 1, 120 - k + 16.0 / 3);  // the g's descender below it
   fs::remove_all(folder);
 }
 

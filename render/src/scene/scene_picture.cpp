@@ -103,6 +103,10 @@ void ScenePicture::draw(DrawList& out, const scene::Scene& s) const {
     style.point_size = std::max(6.0f, 4 * style.line_width);
     const auto& e = s.entity(i);
     style.frame_size = e.size * e.placement.scale;
+    if (names) {
+      const Vec a = anchor(s, i);
+      out.labels.push_back({.at = {a[0], a[1], a[2]}, .text = e.name, .color = style.color, .pixels = name_pixels});
+    }
     switch (e.kind) {
       case scene::EntityKind::element:
         if (const runtime::Value* x = s.shape(i)) render::draw(out, *x, style);

@@ -54,6 +54,7 @@ StillResult render_still(const scene::Patch& patch, const StillOptions& options)
   StillResult result;
   result.frame = std::llround(o.time * s.fps());
   ScenePicture picture(s);
+  picture.names = o.names;
   for (std::int64_t k = 0; k < result.frame; ++k) {
     s.step();
     picture.record(s);

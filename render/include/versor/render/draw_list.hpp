@@ -30,7 +30,8 @@ static_assert(sizeof(Vertex) == 8 * sizeof(float), "the GL layer reads vertices 
 using Position = std::array<double, 3>;
 
 // A text label: a string anchored at a world position (or, when `screen` is set, at pixel coordinates
-// from the top left), kept for the text overlay (not drawn yet: the GL layer has no text pass).
+// from the top left), drawn over the picture by the GL layer's text pass (text.hpp: a FreeType glyph
+// atlas) with its baseline starting pixels/3 right of and above the anchor's pixel.
 struct Label {
   Position at{0, 0, 0};
   std::string text;

@@ -8,6 +8,7 @@
 //     versor::render::ScenePicture picture(scene);
 //     for (int k = 0; k < 60; ++k) { scene.step(); picture.record(scene); }   // trails need every frame
 //     versor::render::DrawList list;
+//     picture.names = true;                  // labels: each entity's name at its anchor
 //     picture.draw(list, scene);
 //     auto image = screen.render(list, picture.camera(scene), picture.background());
 #pragma once
@@ -24,6 +25,9 @@ namespace versor::render {
 class ScenePicture {
  public:
   explicit ScenePicture(const scene::Scene& s);
+
+  bool names = false;  // label every drawn entity with its name at its anchor, in its colour
+  float name_pixels = 16;
 
   // Notes where every trailing entity is now; call after each step.
   void record(const scene::Scene& s);

@@ -23,6 +23,7 @@ struct StillOptions {
   int width = 0, height = 0;  // 0: the patch's [render] size
   std::filesystem::path out;  // a .png file
   int samples = 4;            // multisampling
+  bool names = false;         // every entity labelled with its name (the text overlay)
 };
 
 struct StillResult {
