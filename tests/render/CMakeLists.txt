@@ -11,3 +11,10 @@ add_executable(render_tests ${render_test_sources})
 target_link_libraries(render_tests PRIVATE versor::render GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+# The window's tests need a display: under Xvfb when it is installed (llvmpipe over GLX).
+find_program(VERSOR_XVFB_RUN xvfb-run)
+if(VERSOR_XVFB_RUN)
+  add_test(NAME render.window_under_xvfb
+           COMMAND ${VERSOR_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:render_tests> --gtest_filter=Window.*)
+  set_tests_properties(render.window_under_xvfb PROPERTIES TIMEOUT 120)
+endif()
