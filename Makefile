@@ -11,7 +11,7 @@ PACKAGES := g++ cmake ninja-build pkg-config \
   libgtest-dev libgmock-dev libbenchmark-dev libsndfile1-dev libmysofa-dev libfftw3-dev \
   libreaderwriterqueue-dev libtomlplusplus-dev libcli11-dev libpng-dev \
   jackd2 xvfb ffmpeg sox python3-liblo clang-14 supercollider-server \
-  libegl1 libegl-mesa0 libgl1-mesa-dri
+  libegl1 libegl-mesa0 libgl1-mesa-dri libfreetype-dev fonts-dejavu-core
 
 .PHONY: all deps configure build test bench demo tour clean
 
