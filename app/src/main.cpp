@@ -103,6 +103,15 @@ int main(int argc, char** argv) {
                   "write every accepted OSC message, at its sample, to this text score at the stop");
   run->add_flag("--quiet", run_options.quiet, "no status line");
   run->add_flag("--print-address-space", run_options.print_space, "print the patch's OSC address space and exit");
+  run->add_option("--adm-out", run_options.adm_out,
+                  "send every ADM-OSC object's /adm/obj/N/aed and /xyz to HOST:PORT each frame (docs/osc.md, ADM-OSC)");
+  run->add_option("--device-server", run_options.device_server,
+                  "hand-shake with the device server at HOST[:PORT] (12000) and take its navigation (docs/osc.md)");
+  run->add_option("--name", run_options.name, "the name this app gives device servers and hub clients (versor)");
+#ifdef VERSOR_HAVE_SCENE
+  check->add_flag("--device-config", run_options.print_device_config,
+                  "print the patch's io description for a device server (JSON: sources, sinks, mappings) and exit");
+#endif
 #elif defined(VERSOR_HAVE_AUDIO)
   auto* run = absent(app, "run", "osc");
 #endif
@@ -120,6 +129,12 @@ int main(int argc, char** argv) {
   if (*devices) return versor::app::run_devices(std::cout, std::cerr);
 #else
   if (*devices) return say_absent("devices", "audio");
+#endif
+#if defined(VERSOR_HAVE_SCENE) && defined(VERSOR_HAVE_OSC)
+  if (*check && run_options.print_device_config) {
+    run_options.patch = check_options.patch;
+    return versor::app::run_server(run_options, std::cout, std::cerr);
+  }
 #endif
 #ifdef VERSOR_HAVE_SCENE
   if (*check) return versor::app::run_check(check_options, std::cout, std::cerr);

@@ -18,6 +18,8 @@
 #include <versor/audio/device.hpp>
 #include <versor/audio/recorder.hpp>
 #include <versor/audio/rt_guard.hpp>
+#include <versor/osc/adm.hpp>
+#include <versor/osc/devices.hpp>
 #include <versor/osc/dispatcher.hpp>
 #include <versor/osc/score.hpp>
 #include <versor/osc/server.hpp>
@@ -156,7 +158,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "versor run: a patch is needed (versor run PATCH --headless); a default piece comes later\n";
     return 2;
   }
-  if (!o.headless && !o.print_space) {
+  if (!o.headless && !o.print_space && !o.print_device_config) {
     err << "versor run: only --headless is available in this build (the window comes with the picture)\n";
     return 2;
   }
@@ -178,10 +180,27 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     out << osc::markdown(*session->space(), session->scene());
     return 0;
   }
+  if (o.print_device_config) {
+    out << osc::device_config(*session->space(), session->scene(), o.name, o.osc_port);
+    return 0;
+  }
+  std::unique_ptr<osc::AdmSender> adm_out;
+  std::unique_ptr<osc::DeviceClient> device_client;
+  try {
+    if (!o.adm_out.empty()) adm_out = std::make_unique<osc::AdmSender>(o.adm_out);
+    if (!o.device_server.empty())
+      device_client = std::make_unique<osc::DeviceClient>(
+          osc::DeviceClientOptions{.server = o.device_server, .name = o.name, .in_port = o.osc_port});
+  } catch (const std::exception& e) {
+    err << "versor run: " << e.what() << "\n";
+    return 2;
+  }
+  if (device_client) session->navigation().on_heard = [&device_client] { device_client->heard(); };
   audio::Engine& engine = session->engine();
   const int rate = static_cast<int>(engine.config().sample_rate), block = engine.config().block_size;
   osc::Dispatcher dispatcher(engine, 1, queue, outbox, shared, osc::AudioClock::live(rate));
   dispatcher.set_space(session->space());
+  dispatcher.hub_name = o.name;
   std::unique_ptr<osc::ScoreRecorder> score;
   if (!o.record_score.empty()) {
     score = std::make_unique<osc::ScoreRecorder>(rate);
@@ -243,6 +262,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
       const std::int64_t now = engine.now();
       if (now + block >= start) {  // a frame is stepped one block before its first sample is rendered
         session->frame(session->frame_end(k++));
+        if (adm_out) adm_out->send(session->scene());
         continue;
       }
       const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
@@ -250,6 +270,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     }
   });
   server->start();
+  if (device_client) device_client->start();
   if (clocked) clocked->start();
   if (device) device->start();
 
@@ -260,7 +281,9 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
         << (o.osc_allow.empty() ? "" : ", allowed clients only") << "; audio "
         << (device ? "on " + device->device().name : std::string("none (clocked)")) << ", " << rate << " Hz, blocks of "
         << block << ", " << engine.output_channels() << " channels"
-        << (o.record.empty() ? "" : "; recording to " + o.record) << "\n"
+        << (o.record.empty() ? "" : "; recording to " + o.record)
+        << (adm_out ? "; ADM-OSC to " + o.adm_out : std::string())
+        << (device_client ? "; device server " + o.device_server : std::string()) << "\n"
         << std::flush;
   }
 
@@ -285,6 +308,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (tty) err << "\n";
   // stop in reverse: no more OSC, the voices released, the audio run out, the file closed
+  if (device_client) device_client->stop();
   server->stop();
   if (score) {
     try {

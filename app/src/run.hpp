@@ -5,7 +5,9 @@
 // hot reload; recording (--record FILE, and /record/start, /record/stop); the session as a score
 // (--record-score FILE: every accepted message at its sample, docs/osc.md, Scores). SIGINT or SIGTERM stops it
 // cleanly (the recording finalised, every port closed, exit 0). A port in use, a missing device or a bad
-// patch is one message and exit 1.
+// patch is one message and exit 1. ADM-OSC objects sent to another renderer (--adm-out HOST:PORT); a device
+// server's handshake and navigation (--device-server HOST[:PORT]); the io description (versor check
+// --device-config PATCH).
 //
 //     versor run patches/twist_line.toml --headless --audio none --osc-port 57130 --record take.wav
 #pragma once
@@ -25,9 +27,13 @@ struct RunOptions {
   std::string osc_bind = "127.0.0.1";
   std::vector<std::string> osc_allow;
   std::string record;
-  std::string record_score;  // every accepted message written to this text score at the stop
-  bool quiet = false;        // no status line even on a terminal
-  bool print_space = false;  // print the address space (Markdown) and exit
+  std::string record_score;          // every accepted message written to this text score at the stop
+  bool quiet = false;                // no status line even on a terminal
+  bool print_space = false;          // print the address space (Markdown) and exit
+  bool print_device_config = false;  // print the io description (JSON, osc/devices.hpp) and exit
+  std::string adm_out;               // HOST:PORT: the ADM-OSC objects sent there every frame
+  std::string device_server;         // HOST[:PORT]: hand-shake with a device server
+  std::string name = "versor";       // as device servers and hub clients see this app
 };
 [[nodiscard]] int run_server(const RunOptions& options, std::ostream& out, std::ostream& err);
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "versor/osc/devices.hpp"
+
 namespace versor::osc {
 namespace {
 
@@ -198,6 +200,7 @@ bool Dispatcher::validate(const Node& n, const Message& m, Command& c, Reason& w
   }
   c.kind = n.action;
   c.index = n.index;
+  c.part = n.part;
   c.address = n.address;
   c.version = space_->version();
   int numeric = 0;
@@ -292,6 +295,20 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
         return false;
       }
       if (from >= 0) outbox_.push({from, Writer("/done").s("/notify").bytes(), false});
+      return true;
+    }
+    case Action::handshake:
+    case Action::handshake_bye: {
+      // a controller app registering: the address space, then the stream, to its host at that port
+      const bool on = n.action == Action::handshake;
+      const int port = c.count > 0 ? static_cast<int>(c.v[0]) : 0;
+      if (!on_notify || !on_notify(from, on, port)) {
+        why = Reason::refused;
+        detail = on ? "no state stream in this server" : "nothing registered from there";
+        return false;
+      }
+      if (on && from >= 0)
+        for (auto& p : hub_listing(*space_, hub_name)) outbox_.push({from, std::move(p), true});
       return true;
     }
     case Action::transport_play:

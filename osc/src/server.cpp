@@ -31,8 +31,9 @@ struct Server::Impl {
   struct PeerInfo {
     bool tcp = false;
     sockaddr_in addr{};
-    int fd = -1;         // TCP: the connection
-    int stream_fd = -1;  // UDP subscriber: a socket connected to it
+    int fd = -1;          // TCP: the connection
+    int stream_fd = -1;   // UDP subscriber: a socket connected to it
+    int stream_port = 0;  // the port it was given (/notify 1 <port>, /handshake <name> <port>)
     bool subscribed = false;
     int failures = 0;
     double tokens = 0;
@@ -114,6 +115,18 @@ struct Server::Impl {
   bool notify(Peer id, bool on, int port) {
     if (id < 0 || static_cast<std::size_t>(id) >= peers.size()) return false;
     PeerInfo& p = peers[static_cast<std::size_t>(id)];
+    if (!on && port > 0 && !(p.subscribed && p.stream_port == port)) {
+      // ended from another socket of the same host (/handshake/bye <name> <port>)
+      for (auto& q : peers)
+        if (q.live && q.subscribed && !q.tcp && q.addr.sin_addr.s_addr == p.addr.sin_addr.s_addr &&
+            q.stream_port == port) {
+          if (q.stream_fd >= 0) ::close(q.stream_fd), q.stream_fd = -1;
+          q.subscribed = false;
+          shared.subscribers.fetch_sub(1);
+          return true;
+        }
+      return false;
+    }
     if (p.subscribed && !on) {
       if (p.stream_fd >= 0) ::close(p.stream_fd), p.stream_fd = -1;
       p.subscribed = false;
@@ -126,6 +139,7 @@ struct Server::Impl {
       if (port > 0) to.sin_port = htons(static_cast<std::uint16_t>(port));
       p.stream_fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
       if (p.stream_fd < 0 || ::connect(p.stream_fd, reinterpret_cast<sockaddr*>(&to), sizeof to) != 0) return false;
+      p.stream_port = port;
     }
     p.subscribed = true;
     p.failures = 0;
@@ -168,9 +182,11 @@ struct Server::Impl {
     close_peer(p);
   }
 
-  void stream(const std::string& bytes) {
-    for (auto& p : peers) {
-      if (!p.live || !p.subscribed) continue;
+  // To every subscriber, or only to `only` (a hub's listing for the controller that registered).
+  void stream(const std::string& bytes, Peer only) {
+    for (std::size_t i = 0; i < peers.size(); ++i) {
+      PeerInfo& p = peers[i];
+      if (!p.live || !p.subscribed || (only >= 0 && static_cast<Peer>(i) != only)) continue;
       counters.stream_packets.fetch_add(1, std::memory_order_relaxed);
       bool ok;
       if (p.tcp) {
@@ -188,7 +204,7 @@ struct Server::Impl {
     outbox.take(out);
     for (const auto& pk : out) {
       if (pk.stream)
-        stream(pk.bytes);
+        stream(pk.bytes, pk.peer);
       else
         reply(pk.peer, pk.bytes);
     }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <versor/cga.hpp>
 
+#include "versor/osc/adm.hpp"
 #include "versor/osc/dispatcher.hpp"
 #include "versor/osc/packet.hpp"
 
@@ -33,6 +34,13 @@ bool inside(const std::filesystem::path& folder, const std::filesystem::path& fi
   return !rel.empty() && *rel.begin() != ".." && rel.is_relative();
 }
 
+// Every error of the [osc] table's keys (ADM-OSC's binding, the navigation).
+std::vector<std::string> osc_errors(const vs::Patch& p) {
+  std::vector<std::string> out = adm_bindings(p).errors;
+  for (const auto& e : navigation_spec(p).errors) out.push_back(e);
+  return out;
+}
+
 }  // namespace
 
 Session::Session(SessionOptions options, RenderQueue& queue, Outbox& outbox, Shared& shared)
@@ -47,6 +55,9 @@ Session::Session(SessionOptions options, RenderQueue& queue, Outbox& outbox, Sha
   folder_ = std::filesystem::weakly_canonical(std::filesystem::absolute(options_.patch).parent_path(), ec);
   sound_->start(*scene_, 0);
   rebuild_space();
+  // the [osc] table's own keys (ADM-OSC, navigation): checked here, as the loader leaves them to us
+  if (const auto errors = osc_errors(scene_->patch()); !errors.empty())
+    throw std::runtime_error(joined(errors, 1 << 16));
 }
 
 Session::~Session() {
@@ -81,6 +92,7 @@ void Session::swap(std::unique_ptr<vs::Scene> next) {
   vs::swap_in(scene_, std::move(next), *sound_, start_);
   shared_.reloads.fetch_add(1, std::memory_order_relaxed);
   rebuild_space();
+  if (const auto errors = osc_errors(scene_->patch()); !errors.empty() && log) log("[osc]: " + joined(errors, 1 << 16));
 }
 
 void Session::start_job(Command c, std::function<vs::SceneLoad()> build, std::unique_ptr<vs::PatchSource> source) {
@@ -148,6 +160,7 @@ void Session::frame(std::int64_t end) {
   }
   syncs_.resize(waiting);
 
+  navigation_.frame(*scene_);
   scene_->step();
   sound_->publish(*scene_, end);
   start_ = end;
@@ -194,8 +207,8 @@ void Session::frame(std::int64_t end) {
 void Session::stop(std::int64_t t) { sound_->stop(*scene_, t); }
 
 void Session::apply(Command& c) {
-  const bool indexed =
-      c.kind == Action::param || (c.kind >= Action::pose && c.kind <= Action::mapping_to) || c.kind == Action::get;
+  const bool indexed = c.kind == Action::param || (c.kind >= Action::pose && c.kind <= Action::mapping_to) ||
+                       c.kind == Action::get || c.kind == Action::adm || c.kind == Action::navigate;
   if (indexed && c.version != space_->version()) {
     refuse(c, Reason::stale,
            "the patch was reloaded since this was sent (address space version " + std::to_string(c.version) + ", now " +
@@ -287,6 +300,12 @@ void Session::apply(Command& c) {
     }
     case Action::mapping_smooth:
       ok = s.set_smoothing(c.index, v[0]);
+      break;
+    case Action::adm:
+      ok = adm_apply(s, c, why);
+      break;
+    case Action::navigate:
+      ok = navigation_.apply(s, c, why);
       break;
     case Action::get: {
       const Node& n = (*space_)[c.index];

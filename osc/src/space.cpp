@@ -10,6 +10,9 @@
 #include <versor/audio/commands.hpp>
 #include <versor/scene/kinematics.hpp>
 
+#include "versor/osc/adm.hpp"
+#include "versor/osc/devices.hpp"
+
 namespace versor::osc {
 namespace {
 
@@ -180,6 +183,12 @@ Value AddressSpace::read(const Node& n, const vs::Scene& s) const {
     case Action::mapping_to:
       if (mapping_ok()) v.text = s.mapping(n.index).to;
       break;
+    case Action::adm:
+      v.numbers = adm_read(n, s);
+      break;
+    case Action::navigate:
+      v.numbers = navigation_read(n, s);
+      break;
     default:
       break;
   }
@@ -289,6 +298,8 @@ AddressSpace build_space(const vs::Scene& scene, std::span<const std::uint32_t> 
     b.add(base + "/from", Action::mapping_from, {}, "s", {}, "", "what it reads (an expression)", Access::read, k);
     b.add(base + "/to", Action::mapping_to, {}, "s", {}, "", "the parameter it writes", Access::read, k);
   }
+  add_adm_nodes(scene, b.nodes);
+  add_device_nodes(scene, b.nodes);
   std::stable_sort(b.nodes.begin(), b.nodes.end(), [](const Node& x, const Node& y) { return x.address < y.address; });
   return AddressSpace(std::move(b.nodes), version);
 }

@@ -18,7 +18,7 @@ find_program(VERSOR_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(VERSOR_OSCSEND oscsend)
 find_program(VERSOR_OSCDUMP oscdump)
 if(VERSOR_SYSTEM_PYTHON AND VERSOR_OSCSEND AND VERSOR_OSCDUMP)
-  foreach(t end_to_end flood score_live)
+  foreach(t end_to_end flood score_live adm_out devices)
     add_test(NAME osc.${t} COMMAND ${VERSOR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py $<TARGET_FILE:versor>
       ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(osc.${t} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

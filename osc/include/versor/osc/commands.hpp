@@ -27,6 +27,7 @@ using Peer = int;
 struct Command {
   Action kind = Action::param;
   int index = -1;  // the entity, parameter, mapping or node (get) it acts on
+  int part = 0;    // its node's part (ADM-OSC's parameter, a navigation command)
   std::array<double, 8> v{};
   int count = 0;                     // numbers in v
   std::vector<std::string> strings;  // names, kinds, expressions, paths, addresses, in order

@@ -75,6 +75,8 @@ class Dispatcher {
 
   // The server's part of /notify: (peer, on, port (0: the sender's own)); true when it was done.
   std::function<bool(Peer, bool, int)> on_notify;
+  // The name a /handshake is answered with (devices.hpp).
+  std::string hub_name = "versor";
 
   // Counts a refusal and sends /fail <address> <reason: detail> to the peer (any thread that owns the
   // outbox's producer side may call it: the session does for its own refusals).

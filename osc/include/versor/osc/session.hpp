@@ -27,6 +27,7 @@
 #include <versor/scene/sound.hpp>
 
 #include "versor/osc/commands.hpp"
+#include "versor/osc/devices.hpp"
 #include "versor/osc/packet.hpp"
 #include "versor/osc/space.hpp"
 
@@ -54,6 +55,8 @@ class Session {
   // The sample the next frame starts at.
   [[nodiscard]] std::int64_t next_start() const noexcept { return start_; }
   [[nodiscard]] bool busy() const noexcept;  // a reload or edit in flight
+  // The device server's navigation (render thread; its on_heard may be set before the first frame).
+  [[nodiscard]] Navigation& navigation() noexcept { return navigation_; }
 
   // Render thread: commands applied, jobs swapped in, one step, the snapshot stamped `end`, the stream.
   void frame(std::int64_t end);
@@ -104,6 +107,7 @@ class Session {
     Command command;
   };
   std::vector<Sync> syncs_;
+  Navigation navigation_;
 };
 
 }  // namespace versor::osc

@@ -8,7 +8,8 @@
 // components, and every parameter <entity>.<a>.<b> of the Scene's ParamTable at /scene/<entity>/<a>/<b>;
 // /voice/<voice>/<parameter>; /output/gain_db; /mapping/<k>/{in,out,curve,exponent,clamp,smooth,from,to};
 // /entity/{new,remove}; /patch/{reload,load}; /record/{start,stop}; /transport/{play,stop,seek}; and the
-// server's own /status, /sync, /notify, /get.
+// server's own /status, /sync, /notify, /get; ADM-OSC's /adm/obj/<k>/... (adm.hpp); the navigation's
+// /mx ... /halt and the hub's /handshake, /handshake/bye (devices.hpp).
 //
 //     auto space = versor::osc::build_space(scene, sound.ids(), 1);
 //     const versor::osc::Node* n = space.find("/voice/tone/frequency");
@@ -56,7 +57,11 @@ enum class Action : std::uint8_t {
   status,
   sync,
   notify,
-  get
+  get,
+  adm,           // an ADM-OSC object's position, gain, mute or width (adm.hpp)
+  navigate,      // the device server's navigation vocabulary (devices.hpp)
+  handshake,     // a controller app registering with this server as its hub (devices.hpp)
+  handshake_bye  // and unregistering
 };
 
 enum class Access : std::uint8_t { read = 1, write = 2, read_write = 3 };
@@ -76,6 +81,7 @@ struct Node {
   std::uint32_t source = 0;
   std::uint8_t audio_param = 0;  // audio::VoiceParam, or audio::SourceParam (≥ 200)
   bool output_gain = false;      // the engine hears this value plus output.gain_db
+  int part = 0;                  // ADM: the parameter (adm.hpp); navigation: the command (devices.hpp)
 };
 
 // A node's current value: numbers (written with value_types' tags) and the text of an 's'.
