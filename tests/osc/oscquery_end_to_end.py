@@ -91,6 +91,14 @@ def methods(node, out):
     return out
 
 
+def half_last_digit(s):
+    """Half a unit in the last digit of a number as printed: 15.8489 -> 5e-5, 20000 -> 0.5, 1e-05 -> 5e-6."""
+    s = s.strip().strip("`")
+    mantissa, _, exponent = s.lower().partition("e")
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    return 0.5 * 10.0 ** (-decimals + (int(exponent) if exponent else 0))
+
+
 def number(s):
     return {"∞": float("inf"), "−∞": float("-inf")}.get(s, None) if s in ("∞", "−∞") else float(s)
 
@@ -126,7 +134,8 @@ def check_node(path, row, node):
                 if abs(x) == float("inf"):
                     check(g is None or key not in g, "%s: no %s for an infinite end" % (path, key))
                 else:
-                    check(abs(g[key] - x) <= 1e-6 * max(1, abs(x)), "%s: %s %s (%r)" % (path, key, s, g))
+                    # the table prints a number to its shown digits: equal within half its last digit
+                    check(abs(g[key] - x) <= half_last_digit(s) + 1e-12 * abs(x), "%s: %s %s (%r)" % (path, key, s, g))
     if row["unit"]:
         check(node.get("UNIT", [None])[0] == row["unit"], "%s: UNIT %s" % (path, row["unit"]))
     # values: the table's (read when it was generated) for the nodes that do not move
