@@ -24,7 +24,7 @@ endif()
 
 add_subdirectory(engine)
 # The server's parts, each present once its work has landed.
-foreach(part audio osc render)
+foreach(part audio osc render midi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
     add_subdirectory(${part})
   endif()

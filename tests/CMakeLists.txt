@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(part ga geo sim runtime audio scene osc render docs)
+foreach(part ga geo sim runtime audio scene osc render midi docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
     add_subdirectory(${part})
   endif()

@@ -129,6 +129,13 @@ std::string in_section(const detail::Section& s, const detail::Key& k) {
   if (id == "mapping")
     return "[[mapping]]\n" + unless("from", "from = 'e.speed'") + unless("to", "to = 'v.gain_db'") +
            unless("out", "out = [1, 2]") + example + "\n";
+  if (id == "midi") {
+    // gain belongs to notes bindings, on and off to note bindings
+    const char* from = k.name == "gain"                    ? "from = 'notes'"
+                       : k.name == "on" || k.name == "off" ? "from = 'note 60'"
+                                                           : "from = 'cc 1'";
+    return "[[midi]]\n" + unless("from", from) + unless("to", "to = 'v.gain_db'") + example + "\n";
+  }
   if (id == "entity") {
     // The entity's kind: the first the key applies to (or, for `kind` itself, its example's).
     std::string kind = k.name == "kind" ? "chain" : "frame";

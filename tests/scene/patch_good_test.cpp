@@ -98,8 +98,14 @@ TEST(PatchGood, TopLevelOutputRender) {
   ASSERT_TRUE(p.osc.given);
   EXPECT_NE(p.osc.toml.find("port = 9000"), std::string::npos) << p.osc.toml;
   ASSERT_EQ(p.midi.size(), 1u);
-  EXPECT_NE(p.midi[0].toml.find("nanoKONTROL"), std::string::npos) << p.midi[0].toml;
+  EXPECT_EQ(p.midi[0].source, MidiSource::cc);
+  EXPECT_EQ(p.midi[0].number, 7);
+  EXPECT_EQ(p.midi[0].port, "nanoKONTROL");
+  EXPECT_EQ(p.midi[0].channel, 0);  // not given: any
+  EXPECT_EQ(p.midi[0].curve, Curve::exponential);
+  EXPECT_FALSE(p.midi[0].out[0].given);  // the parameter's range, filled in by Scene::build
   expect_place(p.midi[0].at, "orbits.toml", 109, 1);
+  expect_place(p.midi[0].to_at, "orbits.toml", 112, 6);
 }
 
 TEST(PatchGood, Entities) {

@@ -89,9 +89,10 @@ const std::array top_keys{
         .description = "reserved for the control surface (OSC): kept as written, checked by the control surface",
         .example = "[osc]"},
     Key{.name = "midi",
-        .type = KeyType::reserved_tables,
-        .description = "reserved for the control surface (MIDI): kept as written, checked by the control surface",
-        .example = "[[midi]]"},
+        .type = KeyType::tables,
+        .description = "MIDI bindings: controllers, notes, bend and aftertouch driving parameters (docs/midi.md)",
+        .example = "[[midi]]",
+        .section = "midi"},
 };
 
 const std::array output_keys{
@@ -746,6 +747,73 @@ const std::array mapping_keys{
         .example = "smooth = 0.05"},
 };
 
+const std::array midi_keys{
+    Key{.name = "from",
+        .type = KeyType::text,
+        .description = "what it listens to: \"cc N\" (a controller, 0–127), \"cc14 N\" (14 bits: MSB CC N and LSB "
+                       "CC N+32, N 0–31), \"note N\", \"notes\" (any note), \"bend\", \"aftertouch\" (the "
+                       "channel's), \"poly N\" (note N's aftertouch), \"program\"",
+        .example = R"~(from = "cc 7")~",
+        .required = true},
+    Key{.name = "channel",
+        .type = KeyType::integer,
+        .range = between(1, 16),
+        .description = "the MIDI channel it listens on",
+        .example = "channel = 10",
+        .shown_default = "any"},
+    Key{.name = "port",
+        .type = KeyType::text,
+        .fallback = R"~("")~",
+        .description = "part of the input port's name, in any case (empty: any port)",
+        .example = R"~(port = "nanoKONTROL")~"},
+    Key{.name = "to",
+        .type = KeyType::parameter,
+        .description = "the parameter it drives (notes: the note's frequency in Hz, A4 = note 69 = 440 Hz)",
+        .example = R"~(to = "hum.frequency")~",
+        .required = true},
+    Key{.name = "gain",
+        .type = KeyType::parameter,
+        .description = "notes: the parameter the velocity drives (through out and curve)",
+        .example = R"~(gain = "hum.gain_db")~",
+        .shown_default = "none"},
+    Key{.name = "out",
+        .type = KeyType::interval,
+        .description = "the span the value maps onto (the controller's 0 to lo, its top to hi; bend's centre to the "
+                       "middle)",
+        .example = "out = [220, 880]",
+        .shown_default = "the parameter's range"},
+    Key{.name = "curve",
+        .type = KeyType::choice,
+        .fallback = R"~("linear")~",
+        .description = "onto out: linear, exponential (equal ratios: out of one sign), db (equal decibels), power "
+                       "(u^exponent)",
+        .example = R"~(curve = "exponential")~",
+        .names = curves},
+    Key{.name = "exponent",
+        .type = KeyType::number,
+        .fallback = "1",
+        .range = above(0),
+        .description = "the power curve's exponent",
+        .example = "exponent = 2"},
+    Key{.name = "smooth",
+        .type = KeyType::number,
+        .fallback = "0",
+        .range = at_least(0),
+        .unit = "s",
+        .description = "the time constant of a smoother on the value, stepped once a frame (0: none)",
+        .example = "smooth = 0.05"},
+    Key{.name = "on",
+        .type = KeyType::number,
+        .description = "note, notes: the value set on note on, instead of the velocity's",
+        .example = "on = 2",
+        .shown_default = "the velocity's"},
+    Key{.name = "off",
+        .type = KeyType::number,
+        .description = "note, notes: the value set on note off (notes: when the last held note ends)",
+        .example = "off = 0",
+        .shown_default = "none: the value stays"},
+};
+
 const std::array all_sections{
     Section{"top", "the top level", "A patch file's own keys, and its sections.", top_keys},
     Section{"output", "[output]", "The sound of the piece.", output_keys},
@@ -780,6 +848,11 @@ const std::array all_sections{
             "A mapping: every frame, `from` is evaluated, mapped from `in` onto `out` along the curve, and sent "
             "to the parameter `to`.",
             mapping_keys},
+    Section{"midi", "[[midi]]",
+            "A MIDI binding: once a frame, before the Scene steps, the MIDI input applies the messages that came "
+            "in; a message a binding listens to is mapped onto `out` along the curve and sent to the parameter "
+            "`to` (docs/midi.md).",
+            midi_keys},
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 // inline table such as twist or damping included) is replaced whole.
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -297,6 +298,107 @@ MappingSpec read_mapping(Context& c, const toml::table& t) {
   return m;
 }
 
+// --- MIDI bindings ---------------------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 8> midi_sources{"cc",   "cc14",       "note", "notes",
+                                                       "bend", "aftertouch", "poly", "program"};
+
+// `from`: a word of midi_sources, then a number for cc (0–127), cc14 (0–31), note and poly (0–127).
+void read_midi_source(Context& c, const toml::node& node, const std::string& text, MidiSpec& m) {
+  const Where at = c.inside_quotes(node);
+  std::string_view s(text);
+  const auto blank = [](char ch) { return ch == ' ' || ch == '\t'; };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  std::size_t end = 0;
+  while (end < s.size() && !blank(s[end])) ++end;
+  const std::string_view word = s.substr(0, end), rest_raw = s.substr(end);
+  std::string_view rest = rest_raw;
+  while (!rest.empty() && blank(rest.front())) rest.remove_prefix(1);
+  const auto found = std::find(midi_sources.begin(), midi_sources.end(), word);
+  if (found == midi_sources.end()) {
+    std::string message = "unknown MIDI source " + quote(word);
+    const std::string_view near = runtime::nearest_name(word, midi_sources.data(), midi_sources.size());
+    if (!near.empty()) message += " (did you mean " + quote(near) + "?)";
+    c.error(at, message + ": expected cc N, cc14 N, note N, notes, bend, aftertouch, poly N or program");
+    return;
+  }
+  const auto source = static_cast<MidiSource>(found - midi_sources.begin());
+  const char* what = source == MidiSource::cc || source == MidiSource::cc14 ? "a controller" : "a note";
+  if (!midi_source_numbered(source)) {
+    if (!rest.empty())
+      c.error(at, quote(word) + " takes no number, found " + quote(text) + " (write \"" + std::string(word) + "\")");
+    else
+      m.source = source;
+    return;
+  }
+  if (rest.empty()) {
+    c.error(at, quote(word) + " needs " + what + " number: \"" + std::string(word) + " " +
+                    (source == MidiSource::cc14 ? "1"
+                     : source == MidiSource::cc ? "7"
+                                                : "60") +
+                    "\"");
+    return;
+  }
+  int n = 0;
+  const auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), n);
+  if (ec != std::errc() || ptr != rest.data() + rest.size()) {
+    c.error(at, quote(word) + " needs " + what + " number (a whole number), found " + quote(rest));
+    return;
+  }
+  const int top = source == MidiSource::cc14 ? 31 : 127;
+  if (n < 0 || n > top) {
+    c.error(at, std::string(what).substr(2) + " " + std::to_string(n) + " of " + quote(word) + " must be in [0, " +
+                    std::to_string(top) + "]" +
+                    (source == MidiSource::cc14 ? " (the MSB's controller; its LSB is controller N + 32)" : ""));
+    return;
+  }
+  m.source = source;
+  m.number = n;
+}
+
+MidiSpec read_midi(Context& c, const toml::table& t) {
+  MidiSpec m;
+  TableReader r(c, t, section("midi"), "[[midi]]", true);
+  m.at = r.at();
+  std::string from;
+  const std::size_t errors_before = c.errors.size();
+  r.text("from", from, &m.from_at);
+  const bool from_read = r.has("from") && c.errors.size() == errors_before;
+  if (from_read) read_midi_source(c, *t.get("from"), from, m);
+  r.integer("channel", m.channel);
+  r.text("port", m.port);
+  r.name("to", m.to, &m.to_at);
+  r.name("gain", m.gain, &m.gain_at);
+  r.interval("out", m.out);
+  Where curve_at;
+  r.choice("curve", m.curve, &curve_at);
+  r.number("exponent", m.exponent);
+  r.number("smooth", m.smooth);
+  r.number("on", m.on);
+  r.number("off", m.off);
+  if (!r.has("from")) missing(r, "from");
+  if (!r.has("to")) missing(r, "to");
+  if (from_read && c.errors.size() == errors_before) {
+    const bool notes = m.source == MidiSource::notes, note = notes || m.source == MidiSource::note;
+    if (r.has("gain") && !notes)
+      c.error(r.place("gain"), "'gain' is a key of notes bindings (from = \"notes\"): the velocity's parameter");
+    for (const char* key : {"on", "off"}) {
+      if (!r.has(key)) continue;
+      if (!note)
+        c.error(r.place(key), quote(key) + " is a key of note bindings (from = \"note N\" or \"notes\")");
+      else if (notes && !r.has("gain"))
+        c.error(r.place(key), quote(key) + " of a notes binding needs 'gain': the parameter it sets");
+    }
+  }
+  if (m.curve == Curve::exponential && r.has("out") && r.clean("out") && literal(m.out[0]) && literal(m.out[1]) &&
+      !(m.out[0].value * m.out[1].value > 0))
+    c.error(r.place("out"), "curve 'exponential' needs 'out' of one sign (equal ratios never reach 0), found [" +
+                                number_to_text(m.out[0].value) + ", " + number_to_text(m.out[1].value) + "]");
+  r.finish();
+  return m;
+}
+
 // --- [output], [render], [listener]: read layer over layer -------------------------------------------
 
 struct OutputPlaces {
@@ -481,7 +583,7 @@ void read_top_keys(TableReader& r, Patch& p, Layers& layers) {
   for (const toml::table* m : r.tables("mapping")) p.mappings.push_back(read_mapping(c, *m));
   t = r.table("osc");
   if (t && !r.defaults()) layers.osc.push_back(t);
-  for (const toml::table* m : r.tables("midi")) p.midi.push_back({toml_text(*m), c.where(*m), true});
+  for (const toml::table* m : r.tables("midi")) p.midi.push_back(read_midi(c, *m));
 }
 
 // Entities and voices share one namespace of identifiers (their parameters are name.parameter); the
@@ -662,6 +764,8 @@ LoadedPatch run(Context& c, const fs::path& top_file) {
 
 }  // namespace
 }  // namespace detail
+
+std::string_view midi_source_name(MidiSource s) noexcept { return detail::midi_sources[static_cast<std::size_t>(s)]; }
 
 LoadedPatch parse_patch(std::string_view text, const std::string& file, const fs::path& folder) {
   detail::Context c;

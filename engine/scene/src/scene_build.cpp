@@ -81,6 +81,7 @@ class Builder {
   void compile_expressions();
   void add_voices();
   void add_mappings();
+  void check_midi();
   void check_types();
 
   int param(Param p) { return impl_->params.add(std::move(p)); }
@@ -533,6 +534,43 @@ void Builder::check_types() {
   }
 }
 
+// [[midi]] bindings (docs/midi.md): their parameters must exist, and their numbers are evaluated here, into
+// the Scene's copy of the patch, which the MIDI input reads (an absent `out` becomes the parameter's range).
+void Builder::check_midi() {
+  const auto names = impl_->params.names();
+  for (MidiSpec& m : impl_->patch.midi) {
+    const auto resolve = [&](const std::string& name, const Where& at, const char* key) -> std::optional<int> {
+      const auto i = impl_->params.find(name);
+      if (!i)
+        fail(at, std::string("MIDI binding '") + key + "': unknown parameter " + named(name) + suggestion(name, names));
+      return i;
+    };
+    const auto to = resolve(m.to, m.to_at, "to");
+    if (!m.gain.empty()) (void)resolve(m.gain, m.gain_at, "gain");
+    const auto value = [&](Number& n, const char* what) {
+      n.value = number(n, what);
+      n.expr = {};
+    };
+    for (Number& n : m.out) value(n, "out");
+    value(m.exponent, "exponent");
+    value(m.smooth, "smooth");
+    value(m.on, "on");
+    value(m.off, "off");
+    if (!m.out[0].given) {
+      // notes: out spans the velocity's parameter; the others, their own
+      const std::optional<int> range = m.source == MidiSource::notes ? impl_->params.find(m.gain) : to;
+      if (range) {
+        m.out[0].value = impl_->params[*range].min;
+        m.out[1].value = impl_->params[*range].max;
+      }
+    }
+    if (m.curve == Curve::exponential && !(m.out[0].value * m.out[1].value > 0))
+      fail(m.at, "an exponential curve needs an output range of one sign without 0; out = [" +
+                     std::to_string(m.out[0].value) + ", " + std::to_string(m.out[1].value) + "]" +
+                     (m.out[0].given ? "" : " (the parameter's range)"));
+  }
+}
+
 std::unique_ptr<Scene::Impl> Builder::build(std::vector<Diagnostic>& errors) {
   Scene::Impl& s = *impl_;
   s.fps = patch_.render.fps;
@@ -552,6 +590,7 @@ std::unique_ptr<Scene::Impl> Builder::build(std::vector<Diagnostic>& errors) {
   s.output_gain =
       param({"output.gain_db", number(patch_.output.gain_db, "gain_db"), -120, 24, "dB", "the output level"});
   add_mappings();
+  check_midi();
   if (errors_.empty()) check_types();
   if (!errors_.empty()) {
     errors = std::move(errors_);

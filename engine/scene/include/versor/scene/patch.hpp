@@ -211,7 +211,34 @@ struct RenderSpec {
   CameraSpec camera;
 };
 
-// [osc] and [[midi]]: reserved for the control surface; kept as written (TOML text) for it to read.
+// --- MIDI bindings ---------------------------------------------------------------------------------
+// What a [[midi]] binding listens to (docs/midi.md): `from = "cc 7"`, `"cc14 1"` (MSB CC 1 with LSB CC
+// 33), `"note 60"`, `"notes"` (any note), `"bend"`, `"aftertouch"` (the channel's), `"poly 60"` (a note's
+// aftertouch), `"program"`.
+enum class MidiSource : std::uint8_t { cc, cc14, note, notes, bend, aftertouch, poly, program };
+// "cc", "cc14", "note", ...: the word of `from`.
+[[nodiscard]] std::string_view midi_source_name(MidiSource s) noexcept;
+// Whether the source takes a number (cc, cc14, note, poly).
+[[nodiscard]] constexpr bool midi_source_numbered(MidiSource s) noexcept {
+  return s == MidiSource::cc || s == MidiSource::cc14 || s == MidiSource::note || s == MidiSource::poly;
+}
+
+struct MidiSpec {
+  MidiSource source = MidiSource::cc;
+  int number = -1;  // the controller (cc 0–127, cc14 0–31) or note (0–127); −1 for the others
+  Where at, from_at, to_at, gain_at;
+  int channel = 0;              // 1–16; 0: any
+  std::string port;             // part of an input port's name (any case); empty: any port
+  std::string to;               // the parameter it drives (notes: the note's frequency, Hz)
+  std::string gain;             // notes: the parameter the velocity drives (empty: none)
+  std::array<Number, 2> out{};  // the span the value maps onto; not given: the parameter's range
+  Curve curve = Curve::linear;
+  Number exponent;  // for the power curve
+  Number smooth;    // time constant, s (0: none)
+  Number on, off;   // notes: the value set on note on (not given: the velocity's), on note off (not given: none)
+};
+
+// [osc]: reserved for the control surface; kept as written (TOML text) for it to read.
 struct ReservedSpec {
   std::string toml;
   Where at;
@@ -229,7 +256,7 @@ struct Patch {
   std::vector<VoiceSpec> voices;
   std::vector<MappingSpec> mappings;
   ReservedSpec osc;
-  std::vector<ReservedSpec> midi;
+  std::vector<MidiSpec> midi;
   std::vector<std::filesystem::path> files;  // every file read (the top one first), for hot reload
 };
 
