@@ -976,8 +976,6 @@ std::string type_text(const Key& k) {
       return "a string or a list of strings";
     case KeyType::reserved:
       return "a table";
-    case KeyType::reserved_tables:
-      return "an array of tables";
   }
   return {};
 }

@@ -40,8 +40,7 @@ enum class KeyType : std::uint8_t {
   table,                 // a table: the section `section`
   tables,                // an array of tables ([[entity.force]]): the section `section`
   texts,                 // a string or a list of strings
-  reserved,              // a table kept as TOML text for a later reader ([osc])
-  reserved_tables        // an array of tables kept as TOML text ([[midi]])
+  reserved               // a table kept as TOML text for a later reader ([osc])
 };
 
 // The values a number may take: [lo, hi], either end open or infinite.

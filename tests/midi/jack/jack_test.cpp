@@ -6,6 +6,7 @@
 #include <RtMidi.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -452,6 +453,123 @@ TEST(MidiJack, LearnBindsWritesAndReloads) {
   EXPECT_TRUE(scene::load_scene(file));
   EXPECT_EQ(input.counts().learned, 2u);
   fs::remove_all(folder);
+}
+
+TEST(MidiJack, RunningStatusAsRtMidiDeliversIt) {
+  Rig rig(R"P(
+[[midi]]
+from = "cc 7"
+to = "tone.fm_index"
+out = [0, 127]
+)P");
+  // JACK passes the bytes of an event as they were written: a message of data bytes alone repeats the
+  // status of the one before it.
+  rig.play({{0xB0, 7, 10}, {7, 20}});
+  EXPECT_NEAR(param(*rig.scene, "tone.fm_index"), 20, 1e-12);
+  EXPECT_EQ(rig.input.counts().received, 2u);
+}
+
+TEST(MidiJack, HotReloadRebuildsTheBindings) {
+  using namespace std::chrono_literals;
+  const fs::path folder = fs::temp_directory_path() / ("versor_midi_reload_" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  const fs::path file = folder / "piece.toml";
+  const auto patch = [&](const std::string& to, const std::string& out) {
+    return base + "\n[[midi]]\nfrom = \"cc 7\"\nto = \"" + to + "\"\nout = " + out + "\nsmooth = 0.1\n";
+  };
+  // Whole files only (written aside, then renamed over): the watcher never sees one half written.
+  const auto write = [&](const std::string& text) {
+    std::ofstream(folder / "next", std::ios::binary) << text;
+    fs::rename(folder / "next", file);
+  };
+  write(patch("tone.fm_index", "[0, 10]"));
+  scene::PatchSource source(file, 10ms);
+  auto first = source.load();
+  ASSERT_TRUE(first) << (first.errors.empty() ? "" : first.errors[0]);
+  std::unique_ptr<scene::Scene> s = std::move(first.scene);
+  midi::MidiInput input({.api = midi::Api::jack});
+  ASSERT_TRUE(input.open_virtual("control"));
+  input.bind(*s);
+  Controller c("versor:control");
+  c.send({0xB0, 7, 127});
+  ASSERT_TRUE(wait_for(input, 1));
+  input.apply(*s);
+  const double a = 1 - std::exp(-1.0 / 6);  // one frame's step at 60 fps, τ = 0.1 s
+  const double s1 = 10 * a;
+  EXPECT_NEAR(param(*s, "tone.fm_index"), s1, 1e-12);
+
+  // An edit elsewhere in the binding: rebuilt from the new patch, its smoothing goes on where it was.
+  const auto next_scene = [&]() -> std::unique_ptr<scene::Scene> {
+    for (int i = 0; i < 500; ++i) {
+      if (auto n = source.take()) return n;
+      std::this_thread::sleep_for(10ms);
+    }
+    return nullptr;
+  };
+  write(patch("tone.fm_index", "[0, 20]") + "\n# an edit\n");
+  std::unique_ptr<scene::Scene> next = next_scene();
+  ASSERT_NE(next, nullptr);
+  next->adopt(*s);  // what swap_in does, without the sound
+  s = std::move(next);
+  input.bind(*s);
+  ASSERT_EQ(input.binding_count(), 1);
+  EXPECT_EQ(input.binding(0).transfer.out[1], 20);
+  EXPECT_NEAR(param(*s, "tone.fm_index"), s1, 1e-12);  // a value set live survives
+  input.apply(*s);
+  const double s2 = s1 + a * (10 - s1);  // still towards the value the message gave
+  EXPECT_NEAR(param(*s, "tone.fm_index"), s2, 1e-12);
+  c.send({0xB0, 7, 127});
+  ASSERT_TRUE(wait_for(input, 2));
+  input.apply(*s);
+  EXPECT_NEAR(param(*s, "tone.fm_index"), s2 + a * (20 - s2), 1e-12);
+
+  // A bad binding is a patch error with its place; the old scene and its bindings go on.
+  const std::string bad = patch("tone.fm_indx", "[0, 20]");
+  write(bad);
+  const int line = 1 + static_cast<int>(std::count(bad.begin(), bad.begin() + bad.find("to = \"tone.fm_indx"), '\n'));
+  std::vector<std::string> errors;
+  for (int i = 0; i < 500 && errors.empty(); ++i) {
+    errors = source.take_errors();
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file.string() + ":" + std::to_string(line) +
+                           ":6: error: MIDI binding 'to': unknown parameter 'tone.fm_indx' (did you mean "
+                           "'tone.fm_index'?)");
+  EXPECT_EQ(source.take(), nullptr);
+  c.send({0xB0, 7, 0});
+  ASSERT_TRUE(wait_for(input, 3));
+  for (int k = 0; k < 600; ++k) input.apply(*s);
+  EXPECT_EQ(param(*s, "tone.fm_index"), 0);
+  fs::remove_all(folder);
+}
+
+// The example patch, played: A4 at full velocity, the fader at the top, the bend wheel centred.
+TEST(MidiJack, TheExamplePatchPlays) {
+  auto loaded = scene::load_scene(fs::path(VERSOR_SOURCE_DIR) / "patches/midi_keys.toml");
+  ASSERT_TRUE(loaded) << (loaded.errors.empty() ? "" : loaded.errors[0]);
+  scene::Scene& s = *loaded.scene;
+  midi::MidiInput input({.api = midi::Api::jack});
+  ASSERT_TRUE(input.open_virtual("control"));
+  input.bind(s);
+  EXPECT_EQ(input.binding_count(), 4);
+  Controller c("versor:control");
+  c.send({0x90, 69, 127});
+  c.send({0xB0, 7, 127});
+  c.send({0xE0, 0x00, 0x40});
+  ASSERT_TRUE(wait_for(input, 3));
+  for (int k = 0; k < 600; ++k) {  // ten seconds: every smoother at rest
+    input.apply(s);
+    s.step();
+  }
+  EXPECT_EQ(param(s, "keys.frequency"), 440);
+  EXPECT_EQ(param(s, "keys.gain_db"), -6);
+  EXPECT_EQ(param(s, "orbit.twist.speed"), 6);
+  EXPECT_EQ(param(s, "orbit.twist.pitch"), 0);
+  c.send({0x80, 69, 0});
+  ASSERT_TRUE(wait_for(input, 4));
+  for (int k = 0; k < 600; ++k) input.apply(s);
+  EXPECT_EQ(param(s, "keys.gain_db"), -120);
 }
 
 TEST(MidiJack, ListsAndOpensPortsByName) {
