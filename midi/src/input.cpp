@@ -112,13 +112,28 @@ MidiInput::Opened MidiInput::open(std::string_view name) { return add_port(name,
 MidiInput::Opened MidiInput::open(int index) { return add_port({}, index, false); }
 MidiInput::Opened MidiInput::open_virtual(std::string_view name) { return add_port(name, -1, true); }
 
-MidiInput::Opened MidiInput::add_port(std::string_view name, int index, bool virtual_port) {
+MidiInput::Opened MidiInput::open_feed(std::string_view name) { return add_port(name, -1, false, true); }
+
+void MidiInput::feed(int port, std::span<const std::uint8_t> bytes) noexcept {
+  if (port >= 0 && port < port_count() && !ports_[static_cast<std::size_t>(port)]->in)
+    ports_[static_cast<std::size_t>(port)]->receive(bytes);
+}
+
+MidiInput::Opened MidiInput::add_port(std::string_view name, int index, bool virtual_port, bool fed) {
   Opened out;
   if (ports_.size() >= 32) {
     out.error = "at most 32 MIDI ports";
     return out;
   }
   auto port = std::make_unique<Port>(static_cast<std::uint8_t>(ports_.size()), options_.queue);
+  if (fed) {
+    port->name = std::string(name);
+    out.port = static_cast<int>(ports_.size());
+    out.name = port->name;
+    ports_.push_back(std::move(port));
+    for (Binding& b : bindings_) match_ports(b);
+    return out;
+  }
   port->in = make_in(options_.api, options_.client, out.error);
   if (!port->in) return out;
   RtMidiIn& in = *port->in;

@@ -12,7 +12,7 @@
 // rebuilds it from the file.
 //
 // Every member is called on the render thread (the control surface's commands are applied there, between
-// steps, as the Scene's control API is); counts() may be called from any thread.
+// steps, as the Scene's control API is); counts() may be called from any thread once the ports are open.
 //
 //     versor::midi::MidiInput midi({.api = versor::midi::Api::jack});
 //     if (auto p = midi.open("nanoKONTROL"); !p) std::cerr << p.error << '\n';
@@ -95,6 +95,10 @@ class MidiInput {
   Opened open(int index);
   // A port of our own that other programs connect to (ALSA: a virtual port; JACK: client:name).
   Opened open_virtual(std::string_view name);
+  // A port fed by the program itself rather than RtMidi (MIDI bytes arriving another way: over the
+  // network, from a file, a benchmark): feed() is its callback, called from one thread at a time.
+  Opened open_feed(std::string_view name);
+  void feed(int port, std::span<const std::uint8_t> bytes) noexcept;
   [[nodiscard]] int port_count() const noexcept;
   [[nodiscard]] const std::string& port_name(int port) const noexcept;
 
@@ -121,7 +125,7 @@ class MidiInput {
   struct Port;
 
  private:
-  Opened add_port(std::string_view name, int index, bool virtual_port);
+  Opened add_port(std::string_view name, int index, bool virtual_port, bool fed = false);
   void take(Binding& b, const Event& e, const scene::ParamTable& params) noexcept;
   void finish_learn(scene::Scene& scene);
   void match_ports(Binding& b) const;
