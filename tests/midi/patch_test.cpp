@@ -89,6 +89,9 @@ TEST(MidiPatch, EveryErrorHasItsPlace) {
       {"from = \"bnd\"\nto = \"tone.spread\"",
        "test.toml:7:9: error: unknown MIDI source 'bnd' (did you mean 'bend'?): expected cc N, cc14 N, note N, notes, "
        "bend, aftertouch, poly N or program"},
+      {"from = \" \"\nto = \"tone.spread\"",
+       "test.toml:7:9: error: 'from' names no MIDI source: expected cc N, cc14 N, note N, notes, bend, aftertouch, "
+       "poly N or program"},
       {"from = \"cc 200\"\nto = \"tone.spread\"", "test.toml:7:9: error: controller 200 of 'cc' must be in [0, 127]"},
       {"from = \"cc14 40\"\nto = \"tone.spread\"",
        "test.toml:7:9: error: controller 40 of 'cc14' must be in [0, 31] (the MSB's controller; its LSB is controller "

@@ -315,6 +315,12 @@ void read_midi_source(Context& c, const toml::node& node, const std::string& tex
   const std::string_view word = s.substr(0, end), rest_raw = s.substr(end);
   std::string_view rest = rest_raw;
   while (!rest.empty() && blank(rest.front())) rest.remove_prefix(1);
+  if (word.empty()) {
+    c.error(at,
+            "'from' names no MIDI source: expected cc N, cc14 N, note N, notes, bend, aftertouch, poly N or "
+            "program");
+    return;
+  }
   const auto found = std::find(midi_sources.begin(), midi_sources.end(), word);
   if (found == midi_sources.end()) {
     std::string message = "unknown MIDI source " + quote(word);

@@ -91,13 +91,13 @@ class MidiInput {
   MidiInput& operator=(const MidiInput&) = delete;
 
   // A system port whose name holds `name` (any case), the first of list_ports() that does; or by index.
-  Opened open(std::string_view name);
-  Opened open(int index);
+  [[nodiscard]] Opened open(std::string_view name);
+  [[nodiscard]] Opened open(int index);
   // A port of our own that other programs connect to (ALSA: a virtual port; JACK: client:name).
-  Opened open_virtual(std::string_view name);
+  [[nodiscard]] Opened open_virtual(std::string_view name);
   // A port fed by the program itself rather than RtMidi (MIDI bytes arriving another way: over the
   // network, from a file, a benchmark): feed() is its callback, called from one thread at a time.
-  Opened open_feed(std::string_view name);
+  [[nodiscard]] Opened open_feed(std::string_view name);
   void feed(int port, std::span<const std::uint8_t> bytes) noexcept;
   [[nodiscard]] int port_count() const noexcept;
   [[nodiscard]] const std::string& port_name(int port) const noexcept;
@@ -114,7 +114,7 @@ class MidiInput {
 
   // Arms learn for a parameter of the scene (false, and `error` said, for an unknown one); the next
   // event a binding could take binds it. Arming again replaces the parameter; cancel_learn disarms.
-  bool learn(std::string_view parameter, const scene::Scene& scene, std::string* error = nullptr);
+  [[nodiscard]] bool learn(std::string_view parameter, const scene::Scene& scene, std::string* error = nullptr);
   void cancel_learn() noexcept { learning_ = -1; }
   [[nodiscard]] bool learning() const noexcept { return learning_ >= 0; }
   // The learns completed since the last call.
