@@ -242,6 +242,25 @@ void Builder::add_payload(Entity& e, const EntitySpec& spec) {
       e.field.gain = param({n + ".force.gain", 1, 0, 100, "", "the gain of the field's forces"});
       break;
     }
+    case EntityKind::sound_field: {
+      FieldState f;
+      f.name = n;
+      f.entity = static_cast<int>(impl_->entities.size());  // this entity, added after its payload
+      f.file = spec.file_path;
+      f.input = spec.input;
+      f.weight = spec.weight;
+      f.repeat = spec.repeat;
+      f.moves_voices = spec.moves_voices;
+      const Vec t = triple(spec.toward, "toward");
+      const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+      if (len > 0) f.toward = (1.0 / len) * t;
+      impl_->fields.push_back(f);
+      impl_->field_controls.push_back(
+          {param({n + ".gain_db", number(spec.gain_db, "gain_db"), -120, 24, "dB", "the sound field's level"}),
+           param({n + ".rapidity", number(spec.rapidity, "rapidity"), -10, 10, "",
+                  "φ of the field's boost towards its direction"})});
+      break;
+    }
     case EntityKind::chain: {
       const int joints = spec.joints;
       e.chain.chain = std::make_unique<sim::Chain<double>>(static_cast<std::size_t>(joints));
@@ -467,7 +486,6 @@ void Builder::add_mappings() {
   for (std::size_t k = 0; k < patch_.mappings.size(); ++k) {
     const MappingSpec& s = patch_.mappings[k];
     Mapping m;
-    m.spec = s;
     detail::ExpressionError err;
     if (s.from.empty()) {
       fail(s.at, "a mapping needs 'from' (a feature or an expression)");
@@ -523,7 +541,8 @@ void Builder::check_types() {
   };
   const auto vector = [](const rt::Value& x) { return (x.set & ~ga::cga_sets::Vec) == 0; };
   const auto cga_value = [](const rt::Value& x) { return x.algebra == rt::AlgebraId::cga; };
-  for (const Mapping& m : s.mappings) check(m.expression, m.spec.from, "mapping 'from'", scalar, "a number");
+  for (std::size_t k = 0; k < s.mappings.size(); ++k)
+    check(s.mappings[k].expression, s.patch.mappings[k].from, "mapping 'from'", scalar, "a number");
   for (std::size_t i = 0; i < s.entities.size(); ++i) {
     const Entity& e = s.entities[i];
     const EntitySpec& sp = *specs_[i];

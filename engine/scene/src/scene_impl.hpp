@@ -100,8 +100,9 @@ struct VoiceControls {
   cga::Vec previous_joint{0, 0, 0};  // for a voice on a chain's joint: its position last frame
 };
 
+// What a step reads of a mapping, kept small so that a thousand of them stay in cache; its spec is
+// Impl::patch.mappings at the same index.
 struct Mapping {
-  MappingSpec spec;
   int expression = -1;  // its `from`
   int direct = -1;      // the feature index when `from` is one feature (no evaluation)
   int target = -1;      // parameter index
@@ -119,6 +120,8 @@ struct Scene::Impl {
   std::vector<int> order;        // stepping order (parents first)
   std::vector<VoiceState> voices;
   std::vector<VoiceControls> voice_controls;
+  std::vector<FieldState> fields;
+  std::vector<std::array<int, 2>> field_controls;  // per field: its gain_db and rapidity parameters
   std::vector<Mapping> mappings;
   ParamTable params;
   std::vector<std::string> feature_names;

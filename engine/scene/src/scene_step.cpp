@@ -348,9 +348,18 @@ void compute_voices(Scene::Impl& s) {
 
 }  // namespace
 
+namespace {
+// "mapping 3 ('ball.speed' to 'tone.gain_db')", for reports.
+std::string describe_mapping(const Scene::Impl& s, std::size_t k) {
+  const MappingSpec& m = s.patch.mappings[k];
+  return "mapping " + std::to_string(k + 1) + " ('" + m.from.text + "' to '" + m.to + "')";
+}
+}  // namespace
+
 void apply_mappings(Scene::Impl& s, double dt) {
   rt::Value v;
   std::string why;
+  const double t = static_cast<double>(s.frame) * s.dt;
   for (std::size_t k = 0; k < s.mappings.size(); ++k) {
     Mapping& m = s.mappings[k];
     if (m.target < 0) continue;
@@ -362,8 +371,7 @@ void apply_mappings(Scene::Impl& s, double dt) {
         ++s.health.expression_errors;
         if (!m.reported) {
           m.reported = true;
-          s.reports.push_back("mapping " + std::to_string(k + 1) + " ('" + m.spec.from.text + "' to '" + m.spec.to +
-                              "') failed at t = " + std::to_string(static_cast<double>(s.frame) * s.dt) + " s: " + why);
+          s.reports.push_back(describe_mapping(s, k) + " failed at t = " + std::to_string(t) + " s: " + why);
         }
         continue;
       }
@@ -374,14 +382,24 @@ void apply_mappings(Scene::Impl& s, double dt) {
       ++s.health.mapping_nan;
       if (!m.reported) {
         m.reported = true;
-        s.reports.push_back(
-            "mapping " + std::to_string(k + 1) + " ('" + m.spec.from.text + "' to '" + m.spec.to +
-            "') gave a value that is not finite at t = " + std::to_string(static_cast<double>(s.frame) * s.dt) +
-            " s; '" + m.spec.to + "' keeps its value (counted, reported once)");
+        s.reports.push_back(describe_mapping(s, k) + " gave a value that is not finite at t = " + std::to_string(t) +
+                            " s; '" + s.patch.mappings[k].to + "' keeps its value (counted, reported once)");
       }
       continue;
     }
     s.params.set(m.target, m.smoothing.step(y, dt));
+  }
+}
+
+void compute_fields(Scene::Impl& s) {
+  const cga::Rot lr = s.entities[0].state.placement.rotation;
+  const double out_gain = param(s, s.output_gain);
+  for (std::size_t i = 0; i < s.fields.size(); ++i) {
+    FieldState& f = s.fields[i];
+    const Entity& e = s.entities[static_cast<std::size_t>(f.entity)];
+    f.rotation = ~lr * e.state.placement.rotation;
+    f.gain_db = static_cast<float>(param(s, s.field_controls[i][0]) + out_gain);
+    f.rapidity = param(s, s.field_controls[i][1]);
   }
 }
 
@@ -390,6 +408,7 @@ void settle(Scene::Impl& s) {
   for (const int i : s.order) update_entity(s, i, 0.0);
   compute_features(s);
   compute_voices(s);
+  compute_fields(s);
 }
 
 void advance(Scene::Impl& s) {
@@ -399,6 +418,7 @@ void advance(Scene::Impl& s) {
   compute_features(s);
   apply_mappings(s, s.dt);
   compute_voices(s);
+  compute_fields(s);
 }
 
 std::vector<Vec> mesh_vertices(MeshShape shape, int rows, int columns, double r, double minor) {
