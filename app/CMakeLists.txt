@@ -20,6 +20,7 @@ if(TARGET versor::scene)
   target_link_libraries(versor PRIVATE versor::scene)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_SCENE=1)
 endif()
+versor_install(versor versor)
 
 if(VERSOR_BUILD_TESTS)
   # This directory is added before the top level's enable_testing(): enable it here, or ctest never

@@ -1,6 +1,10 @@
 # audio/: oscillators, voices, spatialisers (stereo, VBAP, HOA, binaural), the engine, devices, files.
+# The pkg-config modules: sound files, the FFT of the HRIR convolution (float), SOFA HRTFs, devices.
+# The installed package's versorConfig.cmake looks for the same list (cmake/install.cmake).
+set(VERSOR_AUDIO_PKG_MODULES sndfile fftw3f libmysofa portaudio-2.0)
+set(VERSOR_AUDIO_PKG_MODULES ${VERSOR_AUDIO_PKG_MODULES} PARENT_SCOPE)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(VERSOR_AUDIO_DEPS REQUIRED IMPORTED_TARGET sndfile fftw3f libmysofa portaudio-2.0)
+pkg_check_modules(VERSOR_AUDIO_DEPS REQUIRED IMPORTED_TARGET ${VERSOR_AUDIO_PKG_MODULES})
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -9,7 +13,9 @@ add_library(versor_audio STATIC
   src/rt_guard.cpp src/engine.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
   src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp)
 add_library(versor::audio ALIAS versor_audio)
-target_include_directories(versor_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(versor_audio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Positions and orientations are the algebra's Vec and Rot (header-only versor::ga).
 target_link_libraries(versor_audio PUBLIC versor::ga PkgConfig::VERSOR_AUDIO_DEPS Threads::Threads
   PRIVATE tomlplusplus::tomlplusplus)
+versor_install(versor_audio audio HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

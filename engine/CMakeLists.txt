@@ -1,23 +1,32 @@
 # engine/ga: the compile-time algebra (header-only) and the reference model (the tests' oracle).
+# Include folders: the part's include/ tree in the build, <prefix>/include once installed (cmake/install.cmake).
 add_library(versor_ga INTERFACE)
 add_library(versor::ga ALIAS versor_ga)
-target_include_directories(versor_ga INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/ga/include)
+target_include_directories(versor_ga INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/ga/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The headers are C++20; a consumer of the installed package is compiled as C++20 too.
+target_compile_features(versor_ga INTERFACE cxx_std_20)
+versor_install(versor_ga ga HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/ga/include)
 
 add_library(versor_ga_reference STATIC ga/src/reference.cpp)
 add_library(versor::ga_reference ALIAS versor_ga_reference)
-target_include_directories(versor_ga_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ga/include)
+target_link_libraries(versor_ga_reference PUBLIC versor_ga)
 
 # engine/geo: the garden of geometry (header-only).
 add_library(versor_geo INTERFACE)
 add_library(versor::geo ALIAS versor_geo)
-target_include_directories(versor_geo INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/geo/include)
+target_include_directories(versor_geo INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/geo/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(versor_geo INTERFACE versor_ga)
+versor_install(versor_geo geo HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/geo/include)
 
 # versor::engine: the public face, <versor/cga.hpp>.
 add_library(versor_engine INTERFACE)
 add_library(versor::engine ALIAS versor_engine)
-target_include_directories(versor_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(versor_engine INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(versor_engine INTERFACE versor_ga versor_geo)
+versor_install(versor_engine engine HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 # engine/runtime: the run-time layer, above the algebra and the garden (engine/runtime/CMakeLists.txt);
 # VERSOR_WITHOUT=runtime leaves it out (and with it `versor eval` and `versor table`).
@@ -30,5 +39,7 @@ endif()
 # parts (Frame, Field, Arm3, the classes' accessors) stay inline in the headers.
 add_library(versor_sim STATIC sim/src/chain.cpp sim/src/hyper_fluid.cpp sim/src/stable_fluid.cpp)
 add_library(versor::sim ALIAS versor_sim)
-target_include_directories(versor_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+target_include_directories(versor_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(versor_sim PUBLIC versor_geo)
+versor_install(versor_sim sim HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)

@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(part ga geo sim runtime audio scene osc render)
+
+# The test helpers shared across parts: tests/ga/support.hpp (tolerances, random elements, the
+# comparisons) and tests/geo/euclid.hpp with conversions.hpp (the plain-vector truth).
+add_library(versor_test_support INTERFACE)
+target_include_directories(versor_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/ga ${CMAKE_CURRENT_SOURCE_DIR}/geo)
+
+foreach(part ga geo sim runtime audio scene osc render install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
     add_subdirectory(${part})
   endif()

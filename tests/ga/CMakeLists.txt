@@ -13,13 +13,16 @@ add_executable(ga_debug_tests debug_checks_test.cpp)
 target_link_libraries(ga_debug_tests PRIVATE versor::engine GTest::gtest_main)
 gtest_discover_tests(ga_debug_tests DISCOVERY_TIMEOUT 60)
 
-# Programs that must not compile, each with the message it must give.
+# Programs that must not compile, each with the message it must give. The compiler sees what a consumer
+# of versor::engine sees: C++20 and the include folders of the target (a response file, one per line).
+set(compile_fail_flags ${CMAKE_CURRENT_BINARY_DIR}/compile_fail_flags.rsp)
+file(GENERATE OUTPUT ${compile_fail_flags}
+  CONTENT "-std=c++20\n-I$<JOIN:$<TARGET_PROPERTY:versor_engine,INTERFACE_INCLUDE_DIRECTORIES>,\n-I>\n")
 file(GLOB compile_fail_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
 foreach(src ${compile_fail_sources})
   get_filename_component(name ${src} NAME_WE)
   add_test(NAME compile_fail.${name}
-    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-      "-DFLAGS=-std=c++20 -I${PROJECT_SOURCE_DIR}/engine/include -I${PROJECT_SOURCE_DIR}/engine/ga/include -I${PROJECT_SOURCE_DIR}/engine/geo/include"
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DFLAGS=@${compile_fail_flags}
       -DSRC=${src} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
 endforeach()
 
@@ -27,5 +30,6 @@ endforeach()
 # paths are exercised too.
 add_executable(ga_portable_tests sandwich_test.cpp)
 target_link_libraries(ga_portable_tests PRIVATE versor::engine versor::ga_reference GTest::gtest_main)
+# (after VERSOR_NATIVE's -march=native, which cmake/build_options.cmake puts first, so this one wins)
 target_compile_options(ga_portable_tests PRIVATE -O1 -march=x86-64 -mtune=generic)
 gtest_discover_tests(ga_portable_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX portable.)

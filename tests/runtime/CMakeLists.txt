@@ -20,9 +20,9 @@ gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
 find_program(VERSOR_CLANGXX NAMES clang++-14)
 if(VERSOR_CLANGXX)
   include(${PROJECT_SOURCE_DIR}/engine/runtime/src/sources.cmake)
+  # The include folders are versor_runtime's (with those of the targets it links).
   set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer-no-link,address,undefined
-    -I${PROJECT_SOURCE_DIR}/engine/include -I${PROJECT_SOURCE_DIR}/engine/ga/include
-    -I${PROJECT_SOURCE_DIR}/engine/geo/include -I${PROJECT_SOURCE_DIR}/engine/runtime/include)
+    "-I$<JOIN:$<TARGET_PROPERTY:versor_runtime,INTERFACE_INCLUDE_DIRECTORIES>,$<SEMICOLON>-I>")
   set(fuzz_objects)
   foreach(src ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_parser.cpp ${VERSOR_RUNTIME_SOURCES})
     get_filename_component(name ${src} NAME_WE)
@@ -30,7 +30,7 @@ if(VERSOR_CLANGXX)
     add_custom_command(OUTPUT ${obj}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/fuzz_objects
       COMMAND ${VERSOR_CLANGXX} ${fuzz_flags} -MD -MF ${obj}.d -c ${src} -o ${obj}
-      DEPENDS ${src} DEPFILE ${obj}.d VERBATIM)
+      DEPENDS ${src} DEPFILE ${obj}.d VERBATIM COMMAND_EXPAND_LISTS)
     list(APPEND fuzz_objects ${obj})
   endforeach()
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/runtime_fuzz_parser

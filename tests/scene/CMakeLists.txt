@@ -9,7 +9,7 @@ target_compile_definitions(scene_tests PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOUR
   VERSOR_SCENE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(scene_tests PRIVATE -O1)
 # The key table of the patch loader (a private header of engine/scene), for the documentation tests.
-target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/scene/src)
+target_link_libraries(scene_tests PRIVATE versor_scene_internals)
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
 
 # The libFuzzer target of the patch loader, only with clang (not part of the default build; the loader's
@@ -24,11 +24,12 @@ gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
 find_program(VERSOR_CLANGXX NAMES clang++-14)
 if(VERSOR_CLANGXX)
   file(GLOB scene_fuzz_sources ${PROJECT_SOURCE_DIR}/engine/scene/src/patch_*.cpp)
+  # The include folders are versor_scene's (with those of the targets it links) and the loader's own.
   set(scene_fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer-no-link,address,undefined -DTOML_HEADER_ONLY=0
     -DTOML_SHARED_LIB=1
     -DVERSOR_FUZZ_FOLDER="${CMAKE_CURRENT_SOURCE_DIR}/bad_patches"
-    -I${PROJECT_SOURCE_DIR}/engine/scene/include -I${PROJECT_SOURCE_DIR}/engine/scene/src
-    -I${PROJECT_SOURCE_DIR}/engine/ga/include -I${PROJECT_SOURCE_DIR}/engine/runtime/include)
+    "-I$<JOIN:$<TARGET_PROPERTY:versor_scene,INTERFACE_INCLUDE_DIRECTORIES>,$<SEMICOLON>-I>"
+    "-I$<JOIN:$<TARGET_PROPERTY:versor_scene_internals,INTERFACE_INCLUDE_DIRECTORIES>,$<SEMICOLON>-I>")
   set(scene_fuzz_objects)
   foreach(src ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_patch.cpp ${scene_fuzz_sources}
       ${PROJECT_SOURCE_DIR}/engine/scene/src/diagnostic.cpp ${PROJECT_SOURCE_DIR}/engine/runtime/src/error.cpp)
@@ -37,7 +38,7 @@ if(VERSOR_CLANGXX)
     add_custom_command(OUTPUT ${obj}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/fuzz_objects
       COMMAND ${VERSOR_CLANGXX} ${scene_fuzz_flags} -MD -MF ${obj}.d -c ${src} -o ${obj}
-      DEPENDS ${src} DEPFILE ${obj}.d VERBATIM)
+      DEPENDS ${src} DEPFILE ${obj}.d VERBATIM COMMAND_EXPAND_LISTS)
     list(APPEND scene_fuzz_objects ${obj})
   endforeach()
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scene_fuzz_patch

@@ -1,5 +1,6 @@
 # Compile one snippet that must fail, and check the compiler says what the snippet's first line
 # ("// expect: <message>") promises. Run as: cmake -DCXX=... -DFLAGS=... -DSRC=... -P check.cmake
+# (FLAGS: the compiler's options, or @<file> naming a response file of them).
 file(STRINGS "${SRC}" first LIMIT_COUNT 1)
 string(REGEX REPLACE "^// expect: " "" expected "${first}")
 separate_arguments(flags UNIX_COMMAND "${FLAGS}")
