@@ -5,32 +5,26 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo Ninja || echo "Unix Makefiles")
 
-# The Debian packages of DESIGN.md (plus the build tools themselves).
-PACKAGES := g++ cmake ninja-build pkg-config \
-  portaudio19-dev liblo-dev liblo-tools librtmidi-dev libglfw3-dev libegl-dev libepoxy-dev libglm-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev libsndfile1-dev libmysofa-dev libfftw3-dev \
-  libreaderwriterqueue-dev libtomlplusplus-dev libcli11-dev libpng-dev \
-  jackd2 xvfb ffmpeg sox python3-liblo clang-14 supercollider-server
+# The developer build (docs/building.md): warnings are errors, and the code is compiled for this
+# machine's CPU, as the benchmarks are measured. A user's `cmake` build has neither unless asked.
+# VERSOR_WITHOUT="audio;runtime" leaves parts out (of the build and of `make deps`).
+VERSOR_WITHOUT ?=
+CMAKE_OPTIONS := -DCMAKE_BUILD_TYPE=Release -DVERSOR_WERROR=ON -DVERSOR_NATIVE=ON -DVERSOR_WITHOUT="$(VERSOR_WITHOUT)"
 
 .PHONY: all deps configure build test bench demo tour clean
 
 all: build
 
-# Install only the packages that are missing, non-interactively (jackd2 asks about real-time limits).
+# The packages the parts of this build need, each printed with what needs it; only the missing ones are
+# installed, non-interactively (the table is in tools/deps.sh).
 deps:
-	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed$$' || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  echo "make deps: installing $$missing"; \
-	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
-	  echo "jackd2 jackd/tweak_rt_limits boolean false" | $$SUDO debconf-set-selections; \
-	  $$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
-	  $$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
-	else echo "make deps: all packages present"; fi
+	@VERSOR_WITHOUT="$(VERSOR_WITHOUT)" tools/deps.sh
 
-$(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -G "$(GENERATOR)" -DCMAKE_BUILD_TYPE=Release
-
-configure: deps $(BUILD)/CMakeCache.txt
+# Configured when there is no build yet, or when the options differ from the last ones this file gave
+# (build/make-options), e.g. another VERSOR_WITHOUT; otherwise the build starts at once.
+configure: deps
+	@if [ ! -f $(BUILD)/CMakeCache.txt ] || [ "$$(cat $(BUILD)/make-options 2>/dev/null)" != '$(CMAKE_OPTIONS)' ]; then \
+	  cmake -S . -B $(BUILD) -G "$(GENERATOR)" $(CMAKE_OPTIONS) && echo '$(CMAKE_OPTIONS)' > $(BUILD)/make-options; fi
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
