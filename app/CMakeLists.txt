@@ -33,6 +33,8 @@ if(TARGET versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
 endif()
 
+versor_install(versor versor)
+
 if(VERSOR_BUILD_TESTS)
   # This directory is added before the top level's enable_testing(): enable it here, or ctest never
   # sees the tests below.
