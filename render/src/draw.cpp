@@ -271,7 +271,10 @@ void draw(DrawList& out, const Sph& x, const Style& style) {
   sphere(out, centre, std::sqrt(std::abs(rho2)), style, rho2 < 0);
 }
 
-void draw(DrawList& out, const Lin& x, const Style& style) {
+namespace {
+// A line, direct (Lin) or dual (Dll: the garden's Flat::direction and location read it through its dual).
+template <class L>
+void line_of(DrawList& out, const L& x, const Style& style) {
   if (!finite(x)) return void(++out.skipped.non_finite);
   const Vec d = direction_vector(Flat::direction(x));
   if (!(ga::norm(d) > 0)) return void(++out.skipped.zero_size);
@@ -280,17 +283,9 @@ void draw(DrawList& out, const Lin& x, const Style& style) {
   line_through(out, location_of(*p0), d, style);
 }
 
-void draw(DrawList& out, const Dll& x, const Style& style) {
-  if (!finite(x)) return void(++out.skipped.non_finite);
-  // read through its dual, as the garden reads a Dll (Flat::direction and location undual it)
-  const Vec d = direction_vector(Flat::direction(x));
-  if (!(ga::norm(d) > 0)) return void(++out.skipped.zero_size);
-  const auto p0 = Flat::location_checked(x, point(0, 0, 0));
-  if (!p0) return void(++out.skipped.at_infinity);
-  line_through(out, location_of(*p0), d, style);
-}
-
-void draw(DrawList& out, const Pln& x, const Style& style) {
+// A plane, direct (Pln) or dual (Dlp), read the same way.
+template <class P>
+void plane_of(DrawList& out, const P& x, const Style& style) {
   if (!finite(x)) return void(++out.skipped.non_finite);
   const Vec n = normal_of(Flat::direction(x));
   if (!(ga::norm(n) > 0)) return void(++out.skipped.zero_size);
@@ -298,15 +293,12 @@ void draw(DrawList& out, const Pln& x, const Style& style) {
   if (!p0) return void(++out.skipped.at_infinity);
   plane(out, location_of(*p0), n, style);
 }
+}  // namespace
 
-void draw(DrawList& out, const Dlp& x, const Style& style) {
-  if (!finite(x)) return void(++out.skipped.non_finite);
-  const Vec n = normal_of(Flat::direction(x));
-  if (!(ga::norm(n) > 0)) return void(++out.skipped.zero_size);
-  const auto p0 = Flat::location_checked(x, point(0, 0, 0));
-  if (!p0) return void(++out.skipped.at_infinity);
-  plane(out, location_of(*p0), n, style);
-}
+void draw(DrawList& out, const Lin& x, const Style& style) { line_of(out, x, style); }
+void draw(DrawList& out, const Dll& x, const Style& style) { line_of(out, x, style); }
+void draw(DrawList& out, const Pln& x, const Style& style) { plane_of(out, x, style); }
+void draw(DrawList& out, const Dlp& x, const Style& style) { plane_of(out, x, style); }
 
 void draw(DrawList& out, const Flp& x, const Style& style) {
   if (!finite(x)) return void(++out.skipped.non_finite);
