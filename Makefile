@@ -36,13 +36,16 @@ test: build
 bench: build
 	$(BUILD)/bench/ga_bench --summary
 	$(BUILD)/bench/geo_bench
-	@for b in sim_bench runtime_bench audio_bench scene_bench osc_bench oscquery_bench midi_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
+	@for b in sim_bench runtime_bench audio_bench scene_bench osc_bench oscquery_bench midi_bench show_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
 	  if [ -n "$$p" ]; then echo "== $$b"; $$p --summary || exit 1; fi; done
 	@p=$$(find $(BUILD)/bench -name scsynth_compare -type f -perm -u+x | head -1); \
 	  if [ -n "$$p" ] && command -v scsynth >/dev/null 2>&1; then echo "== scsynth_compare (SuperCollider's scsynth, NRT)"; $$p || exit 1; fi
 
+# The algebra tour, then the default piece rendered offline to out/demo/ (audio.wav, frames/, video.mp4
+# when ffmpeg is there); versor render prints the paths.
 demo: build
 	$(BUILD)/app/versor tour
+	$(BUILD)/app/versor render --seconds 20 --out out/demo
 
 tour: demo
 

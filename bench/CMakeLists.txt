@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-foreach(part ga geo sim runtime audio scene osc render midi)
+foreach(part ga geo sim runtime audio scene osc render midi show)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
     add_subdirectory(${part})
   endif()

@@ -47,7 +47,7 @@ libegl1                 tests:render               EGL at run time (offscreen te
 libegl-mesa0            tests:render               Mesa'"'"'s EGL: the surfaceless platform
 libgl1-mesa-dri         tests:render               llvmpipe, the software GL the tests draw with
 xvfb                    tests:render               an X server for the window tests
-ffmpeg                  tests:render               reads back the MP4 the renderer writes
+ffmpeg                  render,tests:render        versor render'"'"'s video.mp4 (H.264, AAC); the tests read it back (ffprobe)
 '
 
 without="${VERSOR_WITHOUT:-}" tests=1 bench=1 dry=0

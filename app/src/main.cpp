@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
 #endif
 
 #ifdef VERSOR_HAVE_AUDIO
-  auto* devices = app.add_subcommand("devices", "list the audio output devices (PortAudio: JACK, ALSA)");
+  auto* devices = app.add_subcommand("devices", "list the audio output devices (PortAudio: JACK, ALSA) and MIDI ports");
+  bool devices_verbose = false;
+  devices->add_flag("--verbose", devices_verbose, "show the sound libraries' own diagnostics too");
 #else
   auto* devices = absent(app, "devices", "audio");
 #endif
@@ -79,18 +81,23 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a patch and print what it holds (docs/patch.md)");
   check->add_option("patch", check_options.patch, "the patch file")->required();
   versor::app::RenderOptions render_options;
-  auto* render = app.add_subcommand("render", "render a patch offline (--audio-only: its sound to DIR/audio.wav)");
-  render->add_option("patch", render_options.patch, "the patch file")->required();
+  auto* render = app.add_subcommand(
+      "render", "render a patch offline: DIR/audio.wav, DIR/frames/NNNNNN.png, DIR/video.mp4 (docs/show.md)");
+  render->add_option("patch", render_options.patch, "the patch file (none: the default piece)");
   render->add_option("--seconds", render_options.seconds, "how long (default 10)");
   render->add_option("--out", render_options.out, "the output folder, or a .wav/.flac file (default out)");
   render->add_flag("--audio-only", render_options.audio_only, "only the sound");
+  render->add_flag("--no-video", render_options.no_video, "the sound and the frames, no video.mp4");
+  render->add_option("--fps", render_options.fps, "frames per second (default: the patch's [render] fps)");
+  render->add_option("--spatialiser", render_options.spatialiser,
+                     "stereo, vbap, ambisonics or binaural (default: the patch's [output])");
   render->add_flag("--quiet", render_options.quiet, "no progress bar");
   render->add_option("--score", render_options.score,
                      "a score of timed OSC messages, text or scsynth's NRT (docs/osc.md, Scores)");
 #ifdef VERSOR_HAVE_RENDER
   versor::app::StillOptions still_options;
   render->add_option("--still", still_options.time, "one picture at this time (s), to --out FILE.png");
-  render->add_option("--size", still_options.size, "the picture's WxH (default: the patch's [render] size)");
+  render->add_option("--size", render_options.size, "the picture's WxH (default: the patch's [render] size)");
   render->add_flag("--names", still_options.names, "label every entity of the still with its name");
 #endif
 #endif
@@ -138,7 +145,7 @@ int main(int argc, char** argv) {
   if (*table) return say_absent("table", "runtime");
 #endif
 #ifdef VERSOR_HAVE_AUDIO
-  if (*devices) return versor::app::run_devices(std::cout, std::cerr);
+  if (*devices) return versor::app::run_devices(std::cout, std::cerr, devices_verbose);
 #else
   if (*devices) return say_absent("devices", "audio");
 #endif
@@ -153,6 +160,7 @@ int main(int argc, char** argv) {
 #ifdef VERSOR_HAVE_RENDER
   if (*render && render->count("--still")) {
     still_options.patch = render_options.patch;
+    still_options.size = render_options.size;
     still_options.out = render->count("--out") ? render_options.out : "";
     return versor::app::run_still(still_options, std::cout, std::cerr);
   }

@@ -2,6 +2,8 @@
 // device's callback, or the clocked thread here) — started, watched, and stopped in reverse order.
 #include "run.hpp"
 
+#include "default_piece.hpp"
+
 #include <pthread.h>
 #include <sched.h>
 #include <unistd.h>
@@ -155,11 +157,9 @@ class ClockedAudio {
 
 }  // namespace
 
-int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
-  if (o.patch.empty()) {
-    err << "versor run: a patch is needed (versor run PATCH --headless); a default piece comes later\n";
-    return 2;
-  }
+int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  RunOptions o = options;
+  if (o.patch.empty()) o.patch = default_piece_file();  // no PATCH: the default piece (default_piece.hpp)
   if (!o.headless && !o.print_space && !o.print_device_config) {
     err << "versor run: only --headless is available in this build (the window comes with the picture)\n";
     return 2;

@@ -7,6 +7,8 @@
 #include <versor/render/still.hpp>
 #include <versor/scene/patch.hpp>
 
+#include "default_piece.hpp"
+
 namespace versor::app {
 namespace {
 
@@ -44,7 +46,7 @@ int run_still(const StillOptions& options, std::ostream& out, std::ostream& err)
     err << "versor render: " << bad << "\n";
     return 1;
   }
-  auto loaded = scene::load_patch(options.patch);
+  auto loaded = load_piece(options.patch);  // none: the default piece
   if (!loaded) {
     for (const auto& d : loaded.errors) err << d.to_string() << "\n";
     return 1;

@@ -422,7 +422,12 @@ ScoreRenderResult render_score(const ScoreRender& o, const Score& score) {
     dispatcher.pump(now);
     const int n = static_cast<int>(std::min<std::int64_t>(block, frames - done));
     r.render(
-        n, [&](std::int64_t, std::int64_t end) { session.frame(end); }, sink);
+        n,
+        [&](std::int64_t k, std::int64_t end) {
+          session.frame(end);
+          if (o.on_frame) o.on_frame(session.scene(), k);
+        },
+        sink);
     done += n;
     if (o.progress) o.progress(static_cast<double>(done) / static_cast<double>(frames));
   }

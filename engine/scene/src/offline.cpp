@@ -41,6 +41,7 @@ AudioRendered render_audio(const Patch& patch, const AudioRender& options) {
         [&](std::int64_t frame, std::int64_t end) {
           scene.step();
           sound.publish(scene, end);
+          if (options.on_frame) options.on_frame(scene, frame);
           if (options.progress && frames_total > 0)
             options.progress(std::min(1.0, static_cast<double>(frame + 1) / static_cast<double>(frames_total)));
         },

@@ -31,6 +31,10 @@
 #include "versor/osc/packet.hpp"
 #include "versor/osc/space.hpp"
 
+namespace versor::scene {
+class Scene;
+}
+
 namespace versor::osc {
 
 struct ScoreError : std::runtime_error {
@@ -93,6 +97,8 @@ struct ScoreRender {
   const std::atomic<bool>* stop = nullptr;             // set: stop at the next block
   std::function<void(double)> progress;                // fraction done
   std::function<void(const float* const*, int)> sink;  // every block, as well as (or instead of) the file
+  // After each frame's step and snapshot: the Scene as frame k leaves it (its picture: versor render).
+  std::function<void(const scene::Scene& scene, std::int64_t frame)> on_frame;
 };
 struct ScoreRenderResult {
   std::int64_t frames = 0;

@@ -27,6 +27,8 @@ struct AudioRender {
   std::filesystem::path file;                     // .wav or .flac
   std::function<void(double fraction)> progress;  // called every video frame, 0 … 1
   const std::atomic<bool>* stop = nullptr;        // set: stop at the next block
+  // After each step and its snapshot: the Scene as frame k leaves it (the picture of that frame).
+  std::function<void(const Scene& scene, std::int64_t frame)> on_frame;
 };
 
 struct AudioRendered {

@@ -1,0 +1,19 @@
+# `versor run` without a patch plays the default piece: its address space (--print-address-space, which
+# prints and exits) has the piece's voices; the copy it reads is written under $TMPDIR and removed at exit.
+#   /usr/bin/python3 run_default.py <versor> <work folder>
+import os, shutil, subprocess, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from media import check
+
+versor, work = sys.argv[1:3]
+tmp = os.path.join(work, "run_default_%d" % os.getpid())
+shutil.rmtree(tmp, ignore_errors=True)
+os.makedirs(tmp)
+r = subprocess.run([versor, "run", "--print-address-space"], capture_output=True, text=True, timeout=60,
+                   env=dict(os.environ, TMPDIR=tmp))
+check(r.returncode == 0, "versor run --print-address-space without a patch exits 0 (%s)" % r.stderr.strip())
+for v in ("left_tone", "right_tone", "ring_tone", "drift_noise"):
+    check("/voice/%s/frequency" % v in r.stdout, "the address space has the default piece's voice %s" % v)
+check(os.listdir(tmp) == [], "the default piece's copy is removed at exit")
+shutil.rmtree(tmp, ignore_errors=True)

@@ -1,0 +1,43 @@
+# A score drives the pictures and the sound from the same steps (versor render --score, the default
+# piece, 1 s, 30 frames of 160×90): a score that only lowers a voice at 0.5 s leaves every picture as
+# without it and changes the sound only from its sample on; a score that moves the ring at 0.5 s leaves the
+# pictures before frame 15 (t = 15/30 s) as without it, and changes the ones after.
+#   /usr/bin/python3 score.py <versor> <work folder>
+import os, shutil, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from media import check, wav, render
+
+versor, work = sys.argv[1:3]
+base = os.path.join(work, "score_%d" % os.getpid())
+shutil.rmtree(base, ignore_errors=True)
+os.makedirs(base)
+scores = {"quieter": "0.5 /voice/ring_tone/gain_db -40.0\n", "moved": "0.5 /scene/ring/position ,fff 1.5 1.2 -3\n"}
+outs = {}
+for name in ("plain", "quieter", "moved"):
+    out = outs[name] = os.path.join(base, name)
+    args = ["--seconds", "1", "--size", "160x90", "--no-video", "--quiet", "--out", out]
+    if name in scores:
+        path = os.path.join(base, name + ".score")
+        open(path, "w").write(scores[name])
+        args += ["--score", path]
+    code, stdout, stderr = render(versor, *args)
+    check(code == 0, "%s: versor render exits 0 (%s)" % (name, stderr.strip()))
+
+
+def picture(name, k):
+    return open(os.path.join(outs[name], "frames", "%06d.png" % k), "rb").read()
+
+
+check(all(picture("quieter", k) == picture("plain", k) for k in range(30)),
+      "a score that changes a voice's gain leaves all 30 pictures as they were")
+rate, _, plain = wav(os.path.join(outs["plain"], "audio.wav"))
+_, _, quieter = wav(os.path.join(outs["quieter"], "audio.wav"))
+first = next((i for i in range(len(plain[0])) if plain[0][i] != quieter[0][i]), None)
+check(first is not None and round(0.5 * rate) <= first < round(0.5 * rate) + rate // 30,
+      "the sound changes from the message's sample on, within a frame (first difference at %r, message at %d)" %
+      (first, round(0.5 * rate)))
+same = [picture("moved", k) == picture("plain", k) for k in range(30)]
+check(all(same[:15]) and not any(same[16:]), "moving the ring at 0.5 s changes the pictures from frame 15 on (%s)" %
+      "".join("=" if s else "x" for s in same))
+shutil.rmtree(base, ignore_errors=True)
