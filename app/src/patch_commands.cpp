@@ -50,10 +50,12 @@ int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err)
   try {
     engine = scene::make_engine(patch);
   } catch (const std::exception& e) {
-    err << (options.patch.empty() ? std::string(default_piece_name) : options.patch) << ": error: output: " << e.what() << "\n";
+    err << (options.patch.empty() ? std::string(default_piece_name) : options.patch) << ": error: output: " << e.what()
+        << "\n";
     return 1;
   }
-  out << (options.patch.empty() ? std::string(default_piece_name) : options.patch) << ": ok — " << (patch.name.empty() ? std::string("(unnamed)") : patch.name) << "\n";
+  out << (options.patch.empty() ? std::string(default_piece_name) : options.patch) << ": ok — "
+      << (patch.name.empty() ? std::string("(unnamed)") : patch.name) << "\n";
   std::map<std::string, std::vector<std::string>> kinds;
   for (int i = 1; i < s->entity_count(); ++i) kinds[kind_name(s->entity(i).kind)].push_back(s->entity(i).name);
   out << "  entities  " << s->entity_count() - 1;

@@ -102,8 +102,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   }
   const auto spatial = spatialiser(o.spatialiser);
   if (!o.spatialiser.empty() && !spatial) {
-    err << "versor render: --spatialiser must be stereo, vbap, ambisonics or binaural, got '" << o.spatialiser
-        << "'\n";
+    err << "versor render: --spatialiser must be stereo, vbap, ambisonics or binaural, got '" << o.spatialiser << "'\n";
     return 1;
   }
   if (!o.score.empty() && (o.fps != 0 || spatial)) {
@@ -136,6 +135,17 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       return 1;
     }
   }
+#ifdef VERSOR_HAVE_OSC
+  std::optional<osc::Score> score;  // read before any folder is made: a bad line is named by its line
+  if (!o.score.empty()) {
+    try {
+      score = osc::load_score(o.score, patch.output.sample_rate);
+    } catch (const std::exception& e) {
+      err << "versor render: " << e.what() << "\n";
+      return 1;
+    }
+  }
+#endif
   if (width == 0) {
     width = patch.render.size[0];
     height = patch.render.size[1];
@@ -199,7 +209,6 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   try {
     if (!o.score.empty()) {
 #ifdef VERSOR_HAVE_OSC
-      const auto score = osc::load_score(o.score, patch.output.sample_rate);
       osc::ScoreRender sr;
       sr.patch = o.patch.empty() ? default_piece_file() : o.patch;
       sr.seconds = o.seconds;
@@ -209,12 +218,12 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
 #ifdef VERSOR_HAVE_RENDER
       if (frames) sr.on_frame = on_frame;
 #endif
-      const auto result = osc::render_score(sr, score);
+      const auto result = osc::render_score(sr, *score);
       bar.done();
       for (const auto& report : result.reports) err << "versor render: " << report << "\n";
       samples = result.frames;
       stopped = result.stopped;
-      score_note = ", " + std::to_string(score.events.size()) + " score messages";
+      score_note = ", " + std::to_string(score->events.size()) + " score messages";
 #else
       err << "versor render: --score needs the osc part (configured with VERSOR_WITHOUT=osc)\n";
       return 1;
@@ -237,7 +246,15 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
 #ifdef VERSOR_HAVE_RENDER
     if (frame_writer) frame_writer->finish();
 #endif
-  } catch (const std::exception& e) {
+  }
+#ifdef VERSOR_HAVE_OSC
+  catch (const osc::ScoreError& e) {  // names the score's file and line itself
+    bar.done();
+    err << "versor render: " << e.what() << "\n";
+    return 1;
+  }
+#endif
+  catch (const std::exception& e) {
     bar.done();
     err << "versor render: " << piece << ": " << e.what() << "\n";
     return 1;
@@ -247,8 +264,8 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
 #ifdef VERSOR_HAVE_RENDER
   if (frames) {
     const std::int64_t n = frame_writer ? frame_writer->frames() : 0;
-    out << frame_folder.string() << "/: " << n << " pictures, " << width << "x" << height << " at "
-        << patch.render.fps << " fps\n";
+    out << frame_folder.string() << "/: " << n << " pictures, " << width << "x" << height << " at " << patch.render.fps
+        << " fps\n";
     if (frame_writer && frame_writer->not_drawn() > 0)
       err << "versor render: " << frame_writer->not_drawn() << " degenerate elements not drawn, over all frames\n";
     if (!o.no_video && n > 0) {
@@ -267,8 +284,9 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   if (stopped) {
     err << "versor render: stopped; " << wav.string() << " holds the first " << samples << " frames of sound";
 #ifdef VERSOR_HAVE_RENDER
-    if (frames) err << ", " << frame_folder.string() << " the first " << (frame_writer ? frame_writer->frames() : 0)
-                    << " pictures";
+    if (frames)
+      err << ", " << frame_folder.string() << " the first " << (frame_writer ? frame_writer->frames() : 0)
+          << " pictures";
 #endif
     err << "\n";
     return 130;

@@ -32,7 +32,7 @@ class FrameWriter {
   void finish();
   [[nodiscard]] std::int64_t frames() const noexcept { return frames_; }
   [[nodiscard]] long long not_drawn() const noexcept { return not_drawn_; }  // degenerate elements, summed
-  [[nodiscard]] static std::string name(std::int64_t k);                    // "000042.png"
+  [[nodiscard]] static std::string name(std::int64_t k);                     // "000042.png"
 
   struct Impl;
 

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <initializer_list>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -36,20 +37,22 @@ std::string encode_video(const VideoJob& job) {
   std::ostringstream rate;
   rate.precision(17);
   rate << job.fps;
-  std::vector<std::string> args = {"ffmpeg", "-nostdin", "-v", "error", "-y", "-threads", "1", "-filter_threads",
-                                   "1", "-framerate", rate.str(), "-start_number", "0", "-i",
-                                   (job.folder / "frames" / "%06d.png").string(), "-i",
-                                   (job.folder / "audio.wav").string(), "-map", "0:v:0", "-map", "1:a:0"};
+  std::vector<std::string> args;
+  const auto add = [&](std::initializer_list<std::string> more) { args.insert(args.end(), more); };
+  add({"ffmpeg", "-nostdin", "-v", "error", "-y", "-threads", "1", "-filter_threads", "1"});
+  add({"-framerate", rate.str(), "-start_number", "0", "-i", (job.folder / "frames" / "%06d.png").string()});
+  add({"-i", (job.folder / "audio.wav").string(), "-map", "0:v:0", "-map", "1:a:0"});
+  // 4:2:0 needs even sides: an odd one gets a black column or row
+  add({"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf", "20"});
+  add({"-pix_fmt", "yuv420p", "-threads", "1", "-x264-params", "threads=1:lookahead-threads=1:sliced-threads=0"});
   if (job.ambisonics && job.channels >= 2)
-    args.insert(args.end(), {"-af", "pan=stereo|c0=0.5*c0+0.5*c1|c1=0.5*c0-0.5*c1"});
+    add({"-af", "pan=stereo|c0=0.5*c0+0.5*c1|c1=0.5*c0-0.5*c1"});
   else if (job.channels > 2)
-    args.insert(args.end(), {"-af", "pan=stereo|c0=c0|c1=c1"});
-  args.insert(args.end(),
-              {"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "1",
-               "-x264-params", "threads=1:lookahead-threads=1:sliced-threads=0", "-c:a", "aac", "-b:a", "192k",
-               // no time stamps, no encoder names, no metadata: the same inputs give the same bytes
-               "-fflags", "+bitexact", "-flags:v", "+bitexact", "-flags:a", "+bitexact", "-map_metadata", "-1",
-               "-map_chapters", "-1", "-f", "mp4", part.string()});
+    add({"-af", "pan=stereo|c0=c0|c1=c1"});
+  add({"-c:a", "aac", "-b:a", "192k"});
+  // no time stamps, no encoder names, no metadata: the same inputs give the same bytes
+  add({"-fflags", "+bitexact", "-flags:v", "+bitexact", "-flags:a", "+bitexact", "-map_metadata", "-1"});
+  add({"-map_chapters", "-1", "-f", "mp4", part.string()});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

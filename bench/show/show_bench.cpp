@@ -44,9 +44,7 @@ void run(benchmark::State& state, const std::vector<std::string>& args) {
 }
 
 void BM_RenderAudioOnly(benchmark::State& state) { run(state, {"--audio-only"}); }
-void BM_RenderFrames(benchmark::State& state) {
-  run(state, {"--size", "1280x720", "--fps", "30", "--no-video"});
-}
+void BM_RenderFrames(benchmark::State& state) { run(state, {"--size", "1280x720", "--fps", "30", "--no-video"}); }
 void BM_RenderFramesVideo(benchmark::State& state) { run(state, {"--size", "1280x720", "--fps", "30"}); }
 
 BENCHMARK(BM_RenderAudioOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(5);
