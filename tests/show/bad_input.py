@@ -2,13 +2,14 @@
 # be made (under a regular file) or written (read-only, when not root), an unknown entity or parameter in a
 # mapping (named, with the patch's file:line), a score line with an error (named by its line), and options
 # out of range. Each exits 1 with one line on stderr, and no audio.wav is left behind.
-#   /usr/bin/python3 bad_input.py <versor> <tests/show folder> <work folder>
+#   /usr/bin/python3 bad_input.py <versor> <tests/show folder> <work folder> <parts built: e.g. osc,render>
 import os, shutil, stat, sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from media import check, render
 
-versor, here, work = sys.argv[1:4]
+versor, here, work, parts = sys.argv[1:5]
+has_osc, has_render = "osc" in parts.split(","), "render" in parts.split(",")
 base = os.path.join(work, "bad_input_%d" % os.getpid())
 shutil.rmtree(base, ignore_errors=True)
 os.makedirs(base)
@@ -40,9 +41,11 @@ refused("unknown entity", [os.path.join(here, "patches", "ghost_entity.toml"), "
         "ghost_entity.toml:13", "ghost")
 refused("unknown parameter", [os.path.join(here, "patches", "typo_parameter.toml"), "--audio-only"],
         "typo_parameter.toml:14", "frequncy", "tone.frequency")
-refused("a score line", [side, "--audio-only", "--score", os.path.join(here, "bad_line.score")],
-        "bad_line.score:3", "frequncy")
-refused("size", [side, "--size", "8x8"], "8x8", "out of range")
+if has_osc:  # scores are read by osc/
+    refused("a score line", [side, "--audio-only", "--score", os.path.join(here, "bad_line.score")],
+            "bad_line.score:3", "frequncy")
+if has_render:  # the pictures' sizes are render/'s
+    refused("size", [side, "--size", "8x8"], "8x8", "out of range")
 refused("size spelling", [side, "--size", "big"], "--size", "WxH")
 refused("spatialiser", [side, "--spatialiser", "surround"], "--spatialiser", "surround")
 refused("fps", [side, "--fps", "0.5"], "--fps")
