@@ -81,6 +81,15 @@ def png(path):
     return w, h, rows, bpp
 
 
+def whole_png(path):
+    """Whether the file is a PNG whose chunks all pass their CRC and whose pixels inflate."""
+    try:
+        png(path)
+        return True
+    except (ValueError, zlib.error, struct.error, IndexError):
+        return False
+
+
 def lit(rows, bpp, background=(0, 0, 0)):
     """How many pixels differ from the background."""
     n = 0

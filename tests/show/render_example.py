@@ -22,7 +22,8 @@ print(stdout + stderr)
 check(code == 0, "%s: versor render exits 0" % name)
 
 rate, channels, data = wav(os.path.join(out, "audio.wav"))
-check(all(len(c) == round(seconds * rate) for c in data), "%s: %d samples at %d Hz" % (name, round(seconds * rate), rate))
+check(all(len(c) == round(seconds * rate) for c in data),
+      "%s: %d samples at %d Hz" % (name, round(seconds * rate), rate))
 check(all(finite(c) for c in data), "%s: every sample finite" % name)
 loudness = max(rms(c) for c in data)
 check(loudness > 1e-4, "%s: not silent (the loudest channel's RMS %.2e)" % (name, loudness))

@@ -1,8 +1,8 @@
 # Spatial balance of `versor render`: a tone 45° to the left (patches/side.toml) through each spatialiser
 # the --spatialiser option picks, and the default piece through each. Stereo follows its equal-power law;
-# binaural is louder at the left ear; 3rd-order Ambisonics is AmbiX (ACN, SN3D), so by the spherical harmonics' definitions
-# Y/W = sin(az)·cos(el) = sin 45°, X/W = cos 45°, Z/W = 0 for a plane-wave source at azimuth 45°,
-# elevation 0, and a 3rd-order file has (3 + 1)² = 16 channels. The default piece is heard in all three.
+# binaural is louder at the left ear; 3rd-order Ambisonics is AmbiX (ACN, SN3D), so by the spherical
+# harmonics' definitions Y/W = sin(az)·cos(el) = sin 45°, X/W = cos 45°, Z/W = 0 for a source at
+# azimuth 45°, elevation 0, and a 3rd-order file has (3 + 1)² = 16 channels. The default piece is heard in all three.
 #   /usr/bin/python3 spatial.py <versor> <side.toml> <work folder>
 import math, os, shutil, sys
 
@@ -39,12 +39,14 @@ channels, b = sound(side, "ambisonics")
 check(channels == 16, "ambisonics: 16 channels (3rd order)")
 w, y, z, x = (rms(b[i]) for i in range(4))
 sign = sum(p * q for p, q in zip(b[0], b[1]))
-check(abs(y / w - math.sin(math.pi / 4)) < 0.02 and sign > 0, "AmbiX Y/W = %.4f, in phase (sin 45° = 0.7071)" % (y / w))
+check(abs(y / w - math.sin(math.pi / 4)) < 0.02 and sign > 0,
+      "AmbiX Y/W = %.4f, in phase (sin 45° = 0.7071)" % (y / w))
 check(abs(x / w - math.cos(math.pi / 4)) < 0.02, "AmbiX X/W = %.4f (cos 45° = 0.7071)" % (x / w))
 check(z / w < 0.01, "AmbiX Z/W = %.4f (elevation 0)" % (z / w))
 
 for s, n in (("stereo", 2), ("ambisonics", 16), ("binaural", 2)):
     channels, data = sound(None, s)
     quiet = min(rms(c) for c in data[:2])
-    check(channels == n and quiet > 1e-3, "the default piece through %s: %d channels, audible (RMS %.2e)" % (s, n, quiet))
+    check(channels == n and quiet > 1e-3,
+          "the default piece through %s: %d channels, audible (RMS %.2e)" % (s, n, quiet))
 shutil.rmtree(out, ignore_errors=True)
