@@ -1,8 +1,9 @@
 # Tests of the show offline: `versor render` of every example patch and of the default piece (sound,
-# frames), spatial balance through each spatialiser, byte-identity across a wall-clock second with the
-# video read by ffprobe, SIGINT leaving valid files, bad input, `versor devices` kept quiet, and `versor
-# run` without a patch playing the default piece. All run the executable as a user does, from Debian's
-# system Python (standard library only).
+# frames), picture and sound agreeing frame by frame, spatial balance through each spatialiser,
+# byte-identity across a wall-clock second with the video read by ffprobe, a score's pictures, SIGINT
+# and SIGTERM leaving valid files, bad input, `versor devices` kept quiet, and `versor run` without a
+# patch playing the default piece. All run the executable as a user does, from Debian's system Python
+# (standard library only).
 if(NOT TARGET versor OR NOT TARGET versor::scene)
   return()
 endif()
@@ -27,6 +28,11 @@ if(TARGET versor::render)
       $<TARGET_FILE:versor> ${patch} ${work} ${motion})
     set_tests_properties(show.render.${name} PROPERTIES TIMEOUT 60)
   endforeach()
+  # picture and sound frame by frame: a ball's pixels against the pinhole projection, its balance against
+  # stereo's law at the same moment
+  add_test(NAME show.agree COMMAND ${VERSOR_SYSTEM_PYTHON} ${here}/agree.py $<TARGET_FILE:versor>
+    ${here}/patches/sweep.toml ${work})
+  set_tests_properties(show.agree PROPERTIES TIMEOUT 60)
   add_test(NAME show.render.embedded COMMAND ${VERSOR_SYSTEM_PYTHON} ${here}/render_example.py
     $<TARGET_FILE:versor> default ${work} moves)
   find_program(VERSOR_FFPROBE ffprobe)
