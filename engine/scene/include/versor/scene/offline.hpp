@@ -2,7 +2,8 @@
 // samples [⌊k·sr/fps⌋, ⌊(k+1)·sr/fps⌋)), each frame's snapshot stamped with the sample its frame ends
 // at, the sound written to a file (WAV, or FLAC by extension). The same patch gives the same bytes on
 // every run. A stop request (an atomic flag, e.g. set by SIGINT) ends the render at the next block and
-// still leaves a valid file of what was rendered.
+// still leaves a valid file of what was rendered. `on_frame` sees the Scene after each step (what
+// `versor render` draws its pictures from, so they are the steps the sound is made of).
 //
 //     versor::scene::AudioRender r;
 //     r.seconds = 10, r.file = "out/audio.wav";
