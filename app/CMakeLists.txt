@@ -31,6 +31,12 @@ if(TARGET versor::osc)
   target_sources(versor PRIVATE src/run.cpp)
   target_link_libraries(versor PRIVATE versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
+  # `versor run`'s MIDI input (docs/midi.md), when midi/ is built
+  if(TARGET versor::midi)
+    target_sources(versor PRIVATE src/midi_control.cpp)
+    target_link_libraries(versor PRIVATE versor::midi)
+    target_compile_definitions(versor PRIVATE VERSOR_HAVE_MIDI=1)
+  endif()
 endif()
 
 versor_install(versor versor)

@@ -34,6 +34,8 @@ nlohmann-json3-dev      osc                        OSCQuery'"'"'s JSON
 libavahi-client-dev     osc                        mDNS/DNS-SD advertisement of the OSC and OSCQuery ports
 curl                    tests:osc                  an HTTP client for the OSCQuery tests
 python3-websockets      tests:osc                  a WebSocket client for the OSCQuery tests
+avahi-daemon            tests:osc                  an mDNS responder the mDNS test starts on a private D-Bus
+avahi-utils             tests:osc                  avahi-browse: finds the server'"'"'s advertisement
 librtmidi-dev           midi                       MIDI through ALSA and JACK
 jackd2                  tests:midi                 the MIDI tests'"'"' dummy JACK server (RtMidi'"'"'s JACK back-end)
 libglfw3-dev            render                     the live window and its GL context

@@ -120,6 +120,10 @@ int main(int argc, char** argv) {
   run->add_option("--device-server", run_options.device_server,
                   "hand-shake with the device server at HOST[:PORT] (12000) and take its navigation (docs/osc.md)");
   run->add_option("--name", run_options.name, "the name this app gives device servers and hub clients (versor)");
+  run->add_option("--midi-port", run_options.midi_ports, "open this MIDI input: a name (a part of one) or an index")
+      ->delimiter(',');
+  run->add_flag("--midi-virtual", run_options.midi_virtual, "open a MIDI port of our own (control) for others");
+  run->add_option("--score", run_options.score, "a score the transport plays (/transport/play, /transport/seek)");
 #ifdef VERSOR_HAVE_SCENE
   check->add_flag("--device-config", run_options.print_device_config,
                   "print the patch's io description for a device server (JSON: sources, sinks, mappings) and exit");

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -26,6 +27,10 @@
 #include <versor/osc/score.hpp>
 #include <versor/osc/server.hpp>
 #include <versor/osc/session.hpp>
+#include <versor/osc/transport.hpp>
+#ifdef VERSOR_HAVE_MIDI
+#include "midi_control.hpp"
+#endif
 
 namespace versor::app {
 namespace {
@@ -203,11 +208,20 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   osc::Dispatcher dispatcher(engine, 1, queue, outbox, shared, osc::AudioClock::live(rate));
   dispatcher.set_space(session->space());
   dispatcher.hub_name = o.name;
-  std::unique_ptr<osc::ScoreRecorder> score;
-  if (!o.record_score.empty()) {
-    score = std::make_unique<osc::ScoreRecorder>(rate);
-    dispatcher.on_accept = [&score](std::int64_t n, const osc::Message& m, osc::Action a) { score->record(n, m, a); };
-  }
+  // scores live: the session recorded (--record-score, /record/score/start), a score played (--score,
+  // /transport/load) from the patch's folder, a frame and two blocks ahead of its samples
+  osc::ScoreTake score(rate);
+  if (!o.record_score.empty()) (void)score.start(o.record_score);
+  dispatcher.on_accept = [&score](std::int64_t n, const osc::Message& m, osc::Action a) { score.record(n, m, a); };
+  dispatcher.score_take = &score;
+  dispatcher.score_folder = std::filesystem::absolute(o.patch).parent_path();
+  dispatcher.transport().set_ahead(
+      static_cast<std::int64_t>(std::ceil(rate / session->scene().fps())) + 2 * static_cast<std::int64_t>(block));
+  if (!o.score.empty())
+    if (const std::string e = dispatcher.load_score(o.score); !e.empty()) {
+      err << "versor run: " << e << "\n";
+      return 1;
+    }
   session->on_space = [&](std::shared_ptr<const osc::AddressSpace> s) { dispatcher.set_space(std::move(s)); };
   std::mutex log_mutex;
   const bool tty = isatty(STDERR_FILENO) && !o.quiet;
@@ -244,6 +258,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   query->on_packet = [&server](std::string bytes, osc::Peer from) { return server->inject(std::move(bytes), from); };
   server->on_external = [&query](osc::Peer to, const std::string& bytes) { query->deliver(to, bytes); };
+  server->on_external_stream = [&query](osc::Peer to, const std::string& bytes) { return query->stream(to, bytes); };
 
   Recording recording(engine.output_channels(), rate, o.record);
   std::unique_ptr<ClockedAudio> clocked;
@@ -270,6 +285,26 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   session->record_start = [&](const std::string& p) { return recording.start(p); };
   session->record_stop = [&] { return recording.stop(); };
+#ifdef VERSOR_HAVE_MIDI
+  // MIDI: the ports opened, the bindings made now and at every swap, applied before every step
+  MidiControl midi(outbox);
+  {
+    std::vector<std::string> warnings;
+    if (const std::string e = midi.open(session->scene(), o.midi_ports, o.midi_virtual, warnings); !e.empty()) {
+      err << "versor run: " << e << "\n";
+      return 1;
+    }
+    for (const auto& w : warnings) session->log(w);
+  }
+  session->on_scene = [&midi](const scene::Scene& s) { midi.bind(s); };
+  session->before_step = [&midi](scene::Scene& s) { midi.apply(s); };
+  session->midi_learn = [&](const std::string& p, osc::Peer peer) { return midi.learn(p, peer, session->scene()); };
+#else
+  if (!o.midi_ports.empty() || o.midi_virtual) {
+    err << "versor run: MIDI is not in this build (midi/ was left out)\n";
+    return 2;
+  }
+#endif
 
   stop_flag = false;
   std::signal(SIGINT, on_stop_signal);
@@ -311,7 +346,16 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
         << ", " << rate << " Hz, blocks of " << block << ", " << engine.output_channels() << " channels"
         << (o.record.empty() ? "" : "; recording to " + o.record)
         << (adm_out ? "; ADM-OSC to " + o.adm_out : std::string())
-        << (device_client ? "; device server " + o.device_server : std::string()) << "\n"
+        << (device_client ? "; device server " + o.device_server : std::string())
+#ifdef VERSOR_HAVE_MIDI
+        << (midi.active() ? "; MIDI from " + [&] {
+             std::string names;
+             for (const auto& n : midi.port_names()) names += (names.empty() ? "" : ", ") + n;
+             return names;
+           }()
+                          : std::string())
+#endif
+        << "\n"
         << std::flush;
   }
 
@@ -341,13 +385,8 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   mdns.reset();
   query->stop();
   server->stop();
-  if (score) {
-    try {
-      score->write(o.record_score);
-    } catch (const std::exception& e) {
-      err << "versor run: " << e.what() << "\n";
-    }
-  }
+  if (score.recording())
+    if (const std::string e = score.stop(); !e.empty()) err << "versor run: " << e << "\n";
   rendering = false;
   render.join();
   session->stop(engine.now());

@@ -37,6 +37,9 @@ struct RunOptions {
   std::string adm_out;               // HOST:PORT: the ADM-OSC objects sent there every frame
   std::string device_server;         // HOST[:PORT]: hand-shake with a device server
   std::string name = "versor";       // as device servers and hub clients see this app
+  std::vector<std::string> midi_ports;  // MIDI inputs to open: names (a part of one) or indices
+  bool midi_virtual = false;            // a MIDI port of our own ("control") for others to connect to
+  std::string score;                    // a score for the transport (/transport/play), docs/osc.md
 };
 [[nodiscard]] int run_server(const RunOptions& options, std::ostream& out, std::ostream& err);
 

@@ -229,14 +229,35 @@ void Navigation::frame(vs::Scene& s) {
   active_ = moving;
 }
 
-std::vector<std::string> hub_listing(const AddressSpace& space, std::string_view server_name) {
+// /node <address> <types> <access> <unit> <n> [lo hi]×n [value...]: the value typed by its node's value
+// types (f, i, T/F, s), read from the Scene (none for a write-only node).
+std::vector<std::string> hub_listing(const AddressSpace& space, std::string_view server_name, const vs::Scene* scene) {
   std::vector<std::string> messages;
   messages.push_back(
       Writer("/handshake.reply").s(server_name).i(static_cast<std::int32_t>(space.version())).i(space.size()).bytes());
   for (const Node& n : space.nodes()) {
     Writer w("/node");
     w.s(n.address).s(joined_signatures(n)).s(access_name(n.access)).s(n.unit);
+    w.i(static_cast<std::int32_t>(n.ranges.size()));
     for (const auto& [lo, hi] : n.ranges) w.f(static_cast<float>(lo)).f(static_cast<float>(hi));
+    if (scene && !n.value_types.empty()) {
+      const Value v = space.read(n, *scene);
+      std::size_t k = 0;
+      for (char t : n.value_types) {
+        if (t == 's') {
+          w.s(v.text);
+          continue;
+        }
+        const double x = k < v.numbers.size() ? v.numbers[k] : 0.0;
+        ++k;
+        if (t == 'i')
+          w.i(static_cast<std::int32_t>(x));
+        else if (t == 'T')
+          w.t(x != 0);
+        else
+          w.f(static_cast<float>(x));
+      }
+    }
     messages.push_back(w.bytes());
   }
   std::vector<std::string> out, part;

@@ -65,8 +65,11 @@ Dispatcher::Dispatcher(audio::Engine& engine, int audio_queue, RenderQueue& rend
       shared_(shared),
       clock_(clock),
       limits_(limits),
-      lead_(2 * engine.config().block_size) {
+      lead_(2 * engine.config().block_size),
+      transport_(static_cast<int>(engine.config().sample_rate)) {
   space_ = std::make_shared<AddressSpace>();
+  // a frame (at 30 fps, the slowest usual) and two blocks: the host sets the patch's own
+  transport_.set_ahead(static_cast<std::int64_t>(engine.config().sample_rate) / 30 + 2 * engine.config().block_size);
 }
 
 Dispatcher::~Dispatcher() = default;
@@ -307,16 +310,20 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
         detail = on ? "no state stream in this server" : "nothing registered from there";
         return false;
       }
-      if (on && from >= 0)
-        for (auto& p : hub_listing(*space_, hub_name)) outbox_.push({from, std::move(p), true});
-      return true;
+      if (!on) return true;
+      // the listing with the values, written by the render thread (which reads the Scene) before its stream
+      c.strings = {hub_name};
+      break;
     }
+    case Action::transport_load:
     case Action::transport_play:
     case Action::transport_stop:
     case Action::transport_seek:
-      why = Reason::refused;
-      detail = "no score is loaded (the transport comes with scores)";
-      return false;
+    case Action::record_score_start:
+    case Action::record_score_stop:
+      if (!live_score(n.action, c, now, why, detail)) return false;
+      if (from >= 0) outbox_.push({from, Writer("/done").s(n.address).bytes(), false});
+      return true;
     case Action::get:
       c.index = space_->find(c.strings[0]);
       break;
@@ -361,8 +368,66 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
   return true;
 }
 
+bool Dispatcher::live_score(Action a, const Command& c, std::int64_t now, Reason& why, std::string& detail) {
+  why = Reason::refused;
+  switch (a) {
+    case Action::transport_load: {
+      std::error_code ec;
+      const auto folder = std::filesystem::weakly_canonical(score_folder, ec);
+      auto p = std::filesystem::path(c.strings[0]);
+      if (p.is_relative()) p = folder / p;
+      p = std::filesystem::weakly_canonical(p, ec);
+      const auto rel = p.lexically_relative(folder);
+      if (score_folder.empty() || ec || rel.empty() || *rel.begin() == ".." || !rel.is_relative()) {
+        detail = c.strings[0] + " is not a file of the patch's folder " + folder.string();
+        return false;
+      }
+      detail = load_score(p);
+      return detail.empty();
+    }
+    case Action::transport_play:
+    case Action::transport_stop:
+    case Action::transport_seek:
+      if (!transport_.loaded()) {
+        detail = "no score is loaded (versor run --score FILE, or /transport/load FILE)";
+        return false;
+      }
+      if (a == Action::transport_play) transport_.play(now);
+      if (a == Action::transport_stop) transport_.stop(now);
+      if (a == Action::transport_seek)
+        transport_.seek(std::llround(c.v[0] * engine_.config().sample_rate), now);
+      return true;
+    case Action::record_score_start:
+    case Action::record_score_stop:
+      if (!score_take) {
+        detail = "no score recorder in this server";
+        return false;
+      }
+      detail = a == Action::record_score_start ? score_take->start_from_osc(c.strings[0]) : score_take->stop();
+      return detail.empty();
+    default:
+      return false;
+  }
+}
+
+std::string Dispatcher::load_score(const std::filesystem::path& file) {
+  try {
+    auto score = std::make_shared<Score>(osc::load_score(file, static_cast<int>(engine_.config().sample_rate)));
+    check_score(*this, *score);
+    transport_.load(std::move(score));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::int64_t Dispatcher::pump(std::int64_t now) {
   refresh_space();
+  // the score's events due, as bundles stamped with their samples (no one to answer: peer −1)
+  transport_.due(now, [this](std::int64_t at, const std::string& message) {
+    const std::string b = bundle(clock_.timetag(at), std::span(&message, 1));
+    packet({reinterpret_cast<const std::uint8_t*>(b.data()), b.size()}, -1);
+  });
   auto& q = engine_.command_queue(audio_queue_);
   while (!heap_.empty() && heap_.top().time < now + lead_) {
     if (!q.try_enqueue(heap_.top().command)) return 0;  // full: again at the next wake-up

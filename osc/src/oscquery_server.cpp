@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "versor/osc/server.hpp"
 
@@ -77,6 +78,20 @@ struct QueryServer::Impl {
   std::atomic<std::int64_t> wanted_until{0};
   std::atomic<int> ws_clients{0};
   bool closed = false;  // stopped: nothing more is posted
+  // the WebSocket clients open now, for the OSC thread's state stream (stream(): a gone one is dropped)
+  std::mutex open_mutex;
+  std::unordered_set<Peer> open_peers;
+  void opened(Peer p, bool on) {
+    std::lock_guard lock(open_mutex);
+    if (on)
+      open_peers.insert(p);
+    else
+      open_peers.erase(p);
+  }
+  bool is_open(Peer p) {
+    std::lock_guard lock(open_mutex);
+    return open_peers.count(p) > 0;
+  }
 
   // the render thread's
   std::shared_ptr<const AddressSpace> published;
@@ -282,7 +297,7 @@ struct QueryServer::Impl::Ws : std::enable_shared_from_this<Ws> {
   }
   ~Ws() {
     --m.connections;
-    if (open) m.ws_clients.fetch_sub(1);
+    if (open) m.ws_clients.fetch_sub(1), m.opened(peer, false);
     m.clients.erase(peer);
   }
 
@@ -303,6 +318,7 @@ struct QueryServer::Impl::Ws : std::enable_shared_from_this<Ws> {
         return;
       }
       self->open = true;
+      self->m.opened(self->peer, true);
       self->m.ws_clients.fetch_add(1);
       self->m.counters.websockets.fetch_add(1, std::memory_order_relaxed);
       self->m.clients[self->peer] = self->weak_from_this();
@@ -541,6 +557,16 @@ void QueryServer::publish(std::shared_ptr<const Snapshot> snapshot) {
     m.current = m.latest->space;
   }
   if (m.ws_clients.load(std::memory_order_relaxed) > 0) m.post([&m] { m.on_snapshot(); });
+}
+
+bool QueryServer::stream(Peer to, std::string bytes) {
+  if (!impl_ || !impl_->is_open(to)) return false;
+  Impl& m = *impl_;
+  m.post([&m, to, bytes = std::move(bytes)]() mutable {
+    if (const auto it = m.clients.find(to); it != m.clients.end())
+      if (auto c = it->second.lock()) c->send(std::move(bytes), true);  // not rate-limited, as a UDP stream
+  });
+  return true;
 }
 
 void QueryServer::deliver(Peer to, std::string bytes) {

@@ -352,19 +352,7 @@ std::size_t ScoreRecorder::events() const {
   return lines_.size();
 }
 
-ScoreRenderResult render_score(const ScoreRender& o, const Score& score) {
-  RenderQueue queue(1 << 15);
-  Outbox outbox;
-  Shared shared;
-  Session session(SessionOptions{.patch = o.patch, .watch = false}, queue, outbox, shared);
-  audio::Engine& engine = session.engine();
-  const int rate = static_cast<int>(engine.config().sample_rate), block = engine.config().block_size;
-  constexpr Timetag origin = Timetag{1} << 32;  // any time after "immediately"
-  const auto clock = AudioClock::fixed(origin, rate);
-  Dispatcher dispatcher(engine, 1, queue, outbox, shared, clock);
-  dispatcher.set_space(session.space());
-
-  // every event checked before anything renders
+void check_score(Dispatcher& dispatcher, const Score& score) {
   struct Check : Sink {
     Dispatcher& d;
     const Score& score;
@@ -390,6 +378,21 @@ ScoreRenderResult render_score(const ScoreRender& o, const Score& score) {
     check.e = &e;
     decode({reinterpret_cast<const std::uint8_t*>(e.message.data()), e.message.size()}, {}, check);
   }
+}
+
+ScoreRenderResult render_score(const ScoreRender& o, const Score& score) {
+  RenderQueue queue(1 << 15);
+  Outbox outbox;
+  Shared shared;
+  Session session(SessionOptions{.patch = o.patch, .watch = false}, queue, outbox, shared);
+  audio::Engine& engine = session.engine();
+  const int rate = static_cast<int>(engine.config().sample_rate), block = engine.config().block_size;
+  constexpr Timetag origin = Timetag{1} << 32;  // any time after "immediately"
+  const auto clock = AudioClock::fixed(origin, rate);
+  Dispatcher dispatcher(engine, 1, queue, outbox, shared, clock);
+  dispatcher.set_space(session.space());
+
+  check_score(dispatcher, score);  // every event, before anything renders
 
   const std::int64_t frames = std::llround(o.seconds * rate);
   std::unique_ptr<audio::SoundFileWriter> writer;

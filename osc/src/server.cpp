@@ -59,6 +59,8 @@ struct Server::Impl {
   std::mutex injected_mutex;
   std::vector<std::pair<std::string, Peer>> injected, injected_now;
   std::function<void(Peer, const std::string&)>* external = nullptr;
+  std::function<bool(Peer, const std::string&)>* external_stream = nullptr;
+  std::vector<Peer> external_subscribers;  // WebSocket clients subscribed to the stream
 
   Impl(ServerOptions o, Dispatcher& d, Outbox& ob, Shared& s, ServerCounters& c)
       : options(std::move(o)), dispatcher(d), outbox(ob), shared(s), counters(c) {}
@@ -116,7 +118,40 @@ struct Server::Impl {
     return id;
   }
 
+  // An external peer's /notify (a WebSocket client): the stream over its own socket; a port is ignored.
+  bool notify_external(Peer id, bool on) {
+    if (!*external_stream) return false;
+    const auto it = std::find(external_subscribers.begin(), external_subscribers.end(), id);
+    if (on && it == external_subscribers.end()) {
+      external_subscribers.push_back(id);
+      shared.subscribers.fetch_add(1);
+    } else if (!on && it != external_subscribers.end()) {
+      external_subscribers.erase(it);
+      shared.subscribers.fetch_sub(1);
+    }
+    return true;
+  }
+
+  void stream_external(const std::string& bytes, Peer only) {
+    std::size_t kept = 0;
+    for (const Peer id : external_subscribers) {
+      bool alive = true;
+      if (only < 0 || id == only) {
+        counters.stream_packets.fetch_add(1, std::memory_order_relaxed);
+        alive = (*external_stream)(id, bytes);
+      }
+      if (alive) {
+        external_subscribers[kept++] = id;
+      } else {  // the client closed its socket: its subscription ends
+        counters.dropped_peers.fetch_add(1, std::memory_order_relaxed);
+        shared.subscribers.fetch_sub(1);
+      }
+    }
+    external_subscribers.resize(kept);
+  }
+
   bool notify(Peer id, bool on, int port) {
+    if (id >= external_peers) return notify_external(id, on);
     if (id < 0 || static_cast<std::size_t>(id) >= peers.size()) return false;
     PeerInfo& p = peers[static_cast<std::size_t>(id)];
     if (!on && port > 0 && !(p.subscribed && p.stream_port == port)) {
@@ -192,6 +227,7 @@ struct Server::Impl {
 
   // To every subscriber, or only to `only` (a hub's listing for the controller that registered).
   void stream(const std::string& bytes, Peer only) {
+    if (!external_subscribers.empty()) stream_external(bytes, only);
     for (std::size_t i = 0; i < peers.size(); ++i) {
       PeerInfo& p = peers[i];
       if (!p.live || !p.subscribed || (only >= 0 && static_cast<Peer>(i) != only)) continue;
@@ -452,6 +488,7 @@ Server::Server(ServerOptions options, Dispatcher& dispatcher, Outbox& outbox, Sh
   dispatcher.on_notify = [this](Peer p, bool on, int port) { return impl_->notify(p, on, port); };
   m.engine_now = [&dispatcher] { return dispatcher.now(); };
   m.external = &on_external;
+  m.external_stream = &on_external_stream;
 }
 
 Server::~Server() { stop(); }

@@ -92,6 +92,7 @@ void Session::swap(std::unique_ptr<vs::Scene> next) {
   vs::swap_in(scene_, std::move(next), *sound_, start_);
   shared_.reloads.fetch_add(1, std::memory_order_relaxed);
   rebuild_space();
+  if (on_scene) on_scene(*scene_);
   if (const auto errors = osc_errors(scene_->patch()); !errors.empty() && log) log("[osc]: " + joined(errors, 1 << 16));
 }
 
@@ -161,6 +162,7 @@ void Session::frame(std::int64_t end) {
   syncs_.resize(waiting);
 
   navigation_.frame(*scene_);
+  if (before_step) before_step(*scene_);
   scene_->step();
   sound_->publish(*scene_, end);
   start_ = end;
@@ -454,6 +456,20 @@ void Session::apply(Command& c) {
     }
     case Action::record_stop: {
       const std::string r = record_stop ? record_stop() : std::string("no recorder in this server");
+      if (r.empty())
+        done(c);
+      else
+        refuse(c, Reason::refused, r);
+      return;
+    }
+    case Action::handshake:  // a hub client registered: the address space with every value, to its port
+      if (c.peer >= 0)
+        for (auto& p : hub_listing(*space_, c.strings.empty() ? "versor" : c.strings[0], &s))
+          outbox_.push({c.peer, std::move(p), true});
+      return;
+    case Action::midi_learn: {
+      const std::string r = midi_learn ? midi_learn(c.strings[0], c.peer)
+                                       : std::string("no MIDI input in this server (--midi-port, --midi-virtual)");
       if (r.empty())
         done(c);
       else

@@ -224,10 +224,22 @@ AddressSpace build_space(const vs::Scene& scene, std::span<const std::uint32_t> 
         "starts recording the output (to the given .wav file of the working folder, or the --record file)",
         Access::write);
   b.add("/record/stop", Action::record_stop, {""}, "", {}, "", "stops recording and finalises the file", Access::write);
-  b.add("/transport/play", Action::transport_play, {""}, "", {}, "", "(for scores; refused until then)", Access::write);
-  b.add("/transport/stop", Action::transport_stop, {""}, "", {}, "", "(for scores; refused until then)", Access::write);
-  b.add("/transport/seek", Action::transport_seek, {"f"}, "", {{0, inf}}, "s", "(for scores; refused until then)",
+  b.add("/midi/learn", Action::midi_learn, {"s"}, "", {}, "",
+        "arms MIDI learn for a parameter (tone.frequency): the next control moved is bound to it, written into the "
+        "patch, and told as /midi/learned <parameter> <binding>",
         Access::write);
+  b.add("/record/score/start", Action::record_score_start, {"s"}, "", {}, "",
+        "starts writing every accepted message to a score (a .score file of the working folder), as --record-score",
+        Access::write);
+  b.add("/record/score/stop", Action::record_score_stop, {""}, "", {}, "", "stops the score's recording and writes it",
+        Access::write);
+  b.add("/transport/load", Action::transport_load, {"s"}, "", {}, "",
+        "loads a score (a file of the patch's folder) for the transport, stopped at its start", Access::write);
+  b.add("/transport/play", Action::transport_play, {""}, "", {}, "",
+        "plays the score (--score or /transport/load) from its position, on the audio clock", Access::write);
+  b.add("/transport/stop", Action::transport_stop, {""}, "", {}, "", "stops the score where it is", Access::write);
+  b.add("/transport/seek", Action::transport_seek, {"f"}, "", {{0, inf}}, "s",
+        "moves the score's position to this time (playing on from there if it plays)", Access::write);
 
   // entities: placement and generators by components
   for (int e = 0; e < scene.entity_count(); ++e) {

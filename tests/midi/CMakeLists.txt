@@ -25,3 +25,14 @@ if(VERSOR_JACKD)
   add_test(NAME midi.jack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/midi_jack.sh $<TARGET_FILE:midi_jack_tests>)
   set_tests_properties(midi.jack PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
+
+# `versor run` with MIDI (run_midi.py): the server as a process with --midi-virtual, JACK's own
+# jack_midiseq as the controller and jack_midi_dump to read what it sends, curl and python3-liblo as clients.
+find_program(VERSOR_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(VERSOR_JACK_MIDISEQ jack_midiseq)
+if(VERSOR_JACKD AND VERSOR_JACK_MIDISEQ AND VERSOR_SYSTEM_PYTHON AND TARGET versor)
+  add_test(NAME midi.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/midi_jack.sh ${VERSOR_SYSTEM_PYTHON}
+    ${CMAKE_CURRENT_SOURCE_DIR}/run_midi.py $<TARGET_FILE:versor> ${PROJECT_SOURCE_DIR}/tests/osc/patches/tone.toml
+    ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(midi.run PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endif()

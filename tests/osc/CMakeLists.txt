@@ -19,11 +19,22 @@ find_program(VERSOR_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(VERSOR_OSCSEND oscsend)
 find_program(VERSOR_OSCDUMP oscdump)
 if(VERSOR_SYSTEM_PYTHON AND VERSOR_OSCSEND AND VERSOR_OSCDUMP)
-  foreach(t end_to_end flood score_live adm_out devices)
+  foreach(t end_to_end flood score_live adm_out devices transport)
     add_test(NAME osc.${t} COMMAND ${VERSOR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py $<TARGET_FILE:versor>
       ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(osc.${t} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   endforeach()
+  # mDNS: avahi-daemon on a D-Bus of the test's own, avahi-browse as the peer (avahi-daemon, avahi-utils)
+  find_program(VERSOR_AVAHI_DAEMON avahi-daemon PATHS /usr/sbin /sbin)
+  find_program(VERSOR_AVAHI_BROWSE avahi-browse)
+  find_program(VERSOR_DBUS_DAEMON dbus-daemon)
+  if(VERSOR_AVAHI_DAEMON AND VERSOR_AVAHI_BROWSE AND VERSOR_DBUS_DAEMON)
+    add_test(NAME osc.mdns COMMAND ${VERSOR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mdns.py $<TARGET_FILE:versor>
+      ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(osc.mdns PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  else()
+    message(STATUS "osc.mdns left out: it needs avahi-daemon, avahi-utils and dbus-daemon")
+  endif()
   # OSCQuery read by curl and Debian's python3-websockets (the Makefile's packages)
   find_program(VERSOR_CURL curl)
   execute_process(COMMAND ${VERSOR_SYSTEM_PYTHON} -c "import websockets" RESULT_VARIABLE versor_no_websockets
@@ -38,10 +49,11 @@ if(VERSOR_SYSTEM_PYTHON AND VERSOR_OSCSEND AND VERSOR_OSCDUMP)
   endif()
 endif()
 
-# The libFuzzer target of the decoder and dispatcher, only with clang (not part of the default build; the
-# library's decoding sources compiled again with clang, instrumented, and linked with the system's liblo):
+# The libFuzzer targets of the decoder and of the dispatcher, only with clang (not part of the default build;
+# the library's sources compiled again with clang, instrumented, and linked with the system's liblo):
 #   cmake --build <dir> --target osc_fuzz
 #   <dir>/tests/osc/osc_fuzz_packet -max_total_time=60 <corpus> tests/osc/bad_packets
+#   <dir>/tests/osc/osc_fuzz_dispatch -max_total_time=60 <corpus> tests/osc/bad_packets
 find_program(VERSOR_CLANGXX NAMES clang++-14)
 if(VERSOR_CLANGXX)
   set(osc_fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer-no-link,address,undefined
@@ -61,5 +73,36 @@ if(VERSOR_CLANGXX)
       -o ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_packet
     DEPENDS ${osc_fuzz_objects}
     COMMENT "Linking the libFuzzer target osc_fuzz_packet (clang++-14)" VERBATIM)
-  add_custom_target(osc_fuzz DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_packet)
+  # The dispatcher's target: the osc sources on the way in compiled with clang, instrumented; the rest (the
+  # Scene, the audio engine, the run-time layer) the libraries of this build, as GCC made them.
+  set(osc_fuzz_dispatch_objects)
+  foreach(src ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_dispatch.cpp packet clock commands dispatcher space session adm devices
+      score transport)
+    if(NOT IS_ABSOLUTE ${src})
+      set(src ${PROJECT_SOURCE_DIR}/osc/src/${src}.cpp)
+    endif()
+    get_filename_component(name ${src} NAME_WE)
+    set(obj ${CMAKE_CURRENT_BINARY_DIR}/fuzz_objects/dispatch_${name}.o)
+    add_custom_command(OUTPUT ${obj}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/fuzz_objects
+      COMMAND ${VERSOR_CLANGXX} ${osc_fuzz_flags} -march=native -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1
+        -DVERSOR_OSC_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+        "-I$<JOIN:$<TARGET_PROPERTY:versor_osc,INCLUDE_DIRECTORIES>,;-I>"
+        "-I$<JOIN:$<TARGET_PROPERTY:versor_scene,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+        "-I$<JOIN:$<TARGET_PROPERTY:versor_runtime,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+        "-I$<JOIN:$<TARGET_PROPERTY:versor_audio,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+        "-I$<JOIN:$<TARGET_PROPERTY:versor_sim,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+        -MD -MF ${obj}.d -c ${src} -o ${obj}
+      DEPENDS ${src} DEPFILE ${obj}.d COMMAND_EXPAND_LISTS VERBATIM)
+    list(APPEND osc_fuzz_dispatch_objects ${obj})
+  endforeach()
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_dispatch
+    COMMAND ${VERSOR_CLANGXX} -fsanitize=fuzzer,address,undefined ${osc_fuzz_dispatch_objects}
+      $<TARGET_FILE:versor_osc> $<TARGET_FILE:versor_scene> $<TARGET_FILE:versor_runtime> $<TARGET_FILE:versor_sim>
+      $<TARGET_FILE:versor_audio> -ltomlplusplus -lsndfile -lfftw3f -lmysofa -lportaudio -lasound -llo
+      -lavahi-client -lavahi-common -lpthread -lm -o ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_dispatch
+    DEPENDS ${osc_fuzz_dispatch_objects} versor_osc versor_scene versor_runtime versor_sim versor_audio
+    COMMENT "Linking the libFuzzer target osc_fuzz_dispatch (clang++-14)" VERBATIM)
+  add_custom_target(osc_fuzz DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_packet
+    ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_dispatch)
 endif()

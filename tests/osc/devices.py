@@ -2,7 +2,7 @@
 # receives `/handshake <name> <port>` (again while it stays silent), sends `/mx 0.5` to that port, and
 # the listener is seen to move right (/get /scene/listener/position); once heard, the handshakes stop;
 # at the server's stop, `/handshake/bye`. A second script registers as a hub client (`/handshake ctl
-# <port>`): the address space comes to its port, every node with its ranges, then the state stream;
+# <port>`): the address space comes to its port, every node with its ranges and value, then the state stream;
 # `/handshake/bye` ends it. `versor check --device-config` is JSON with the sinks and the joystick's mappings.
 #   /usr/bin/python3 devices.py <versor> <tone.toml> <work folder>
 import json, os, subprocess, sys, time
@@ -68,7 +68,10 @@ with Server(versor, patch, "--device-server", "127.0.0.1:%d" % device.port) as s
     check(len(reply) == 1 and reply[0][0] == "versor", "/handshake.reply versor: %r" % reply)
     nodes = {a[0]: a for p, a, _ in ctl.got if p == "/node"}
     check(len(nodes) == reply[0][2], "every node of the address space (%d of %d)" % (len(nodes), reply[0][2]))
-    check(nodes["/adm/obj/1/azim"][4:] == [-180.0, 180.0], "with its range: %r" % nodes["/adm/obj/1/azim"])
+    check(nodes["/adm/obj/1/azim"][4:7] == [1, -180.0, 180.0], "with its range: %r" % nodes["/adm/obj/1/azim"])
+    # and its value now: the patch's (tone.toml: the tone at 440 Hz, a linear mapping)
+    check(nodes["/voice/tone/frequency"][4:] == [1, 1.0, 20000.0, 440.0], "and its value: %r" % nodes["/voice/tone/frequency"])
+    check(nodes["/mapping/0/curve"][4:] == [0, "linear"], "a string's value: %r" % nodes["/mapping/0/curve"])
     check(ctl.count("/scene/listener/pose") > 10, "then the state stream (%d poses)" % ctl.count("/scene/listener/pose"))
     ctl.server.send(liblo.Address("127.0.0.1", server.port), "/handshake/bye")
     ctl.pump(0.3)

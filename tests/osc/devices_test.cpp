@@ -82,6 +82,12 @@ TEST(Hub, AHandshakeAnswersTheAddressSpaceToThatPeerWithItsRanges) {
   EXPECT_EQ(calls[0], std::make_tuple(Peer{3}, true, 9123));
   std::vector<Outbox::Packet> packets;
   rig.outbox.take(packets);
+  EXPECT_TRUE(packets.empty());  // the listing is the render thread's (it reads the values)
+  // the values as the node reads them now: the listing is written before the frame's step
+  std::vector<Value> now;
+  for (const Node& n : rig.session->space()->nodes()) now.push_back(rig.session->space()->read(n, rig.session->scene()));
+  rig.session->frame(rig.session->frame_end(rig.session->frames()));
+  rig.outbox.take(packets);
   ASSERT_FALSE(packets.empty());
   Collect c;
   for (const auto& p : packets) {
@@ -98,10 +104,29 @@ TEST(Hub, AHandshakeAnswersTheAddressSpaceToThatPeerWithItsRanges) {
   for (std::size_t k = 1; k < c.replies.size(); ++k) {
     const Node& n = space[static_cast<int>(k - 1)];
     EXPECT_EQ(c.replies[k].strings[0], n.address);
-    ASSERT_EQ(c.replies[k].numbers.size(), 2 * n.ranges.size()) << n.address;
-    for (std::size_t i = 0; i < n.ranges.size(); ++i)
-      EXPECT_EQ(c.replies[k].numbers[2 * i], static_cast<float>(n.ranges[i].first)) << n.address;
+    const auto& got = c.replies[k].numbers;
+    // n, the n ranges, then the value as the node read it when the listing was written
+    const Value& v = now[k - 1];
+    ASSERT_EQ(got.size(), 1 + 2 * n.ranges.size() + v.numbers.size()) << n.address;
+    EXPECT_EQ(got[0], static_cast<double>(n.ranges.size())) << n.address;
+    for (std::size_t i = 0; i < n.ranges.size(); ++i) {
+      EXPECT_EQ(got[1 + 2 * i], static_cast<float>(n.ranges[i].first)) << n.address;
+      EXPECT_EQ(got[2 + 2 * i], static_cast<float>(n.ranges[i].second)) << n.address;
+    }
+    for (std::size_t i = 0; i < v.numbers.size(); ++i)
+      EXPECT_EQ(got[1 + 2 * n.ranges.size() + i], static_cast<float>(v.numbers[i])) << n.address;
+    if (n.value_types.find('s') != std::string::npos) {
+      EXPECT_EQ(c.replies[k].strings.back(), v.text) << n.address;
+    }
   }
+  // a value the patch gives, known without the space: the tone's frequency (tone.toml: 440 Hz)
+  bool seen = false;
+  for (const auto& r : c.replies) {
+    if (r.strings.empty() || r.strings[0] != "/voice/tone/frequency") continue;
+    seen = true;
+    EXPECT_EQ(r.numbers.back(), 440.0);
+  }
+  EXPECT_TRUE(seen);
   rig.send(Writer("/handshake/bye").bytes(), 3);
   ASSERT_EQ(calls.size(), 2u);
   EXPECT_EQ(calls[1], std::make_tuple(Peer{3}, false, 0));

@@ -182,6 +182,53 @@ async def recv_text(ws, timeout):
     return got
 
 
+def unbundle(b):
+    """The messages of a bundle (nested ones flattened), or [the message]."""
+    if not b.startswith(b"#bundle\0"):
+        return [unosc(b)]
+    out, at = [], 16
+    while at + 4 <= len(b):
+        n = struct.unpack(">i", b[at:at + 4])[0]
+        out += unbundle(b[at + 4:at + 4 + n])
+        at += 4 + n
+    return out
+
+
+async def websocket_notify(server):
+    # /notify 1 over the WebSocket: the state stream comes over the same socket, frame after frame, as
+    # bundles of every entity's pose and the meters; /notify 0 ends it
+    q = server.query_port
+    async with websockets.connect("ws://127.0.0.1:%d/" % q, max_size=1 << 20) as ws:
+        await ws.send(osc("/notify", "T"))
+        check(await recv_osc(ws, "/done") == ["/notify"], "/notify 1 over the WebSocket: /done /notify")
+        poses, meters, end = 0, 0, time.time() + 1.0
+        while time.time() < end:
+            m = await asyncio.wait_for(ws.recv(), 2)
+            if isinstance(m, bytes) and m.startswith(b"#bundle"):
+                for a, args in unbundle(m):
+                    if a == "/scene/ball/pose":
+                        poses += 1
+                        check(len(args) == 8, "a pose: 8 floats")
+                    meters += a == "/meters"
+        check(poses >= 20 and meters >= 20, "the state stream at frame rate: %d poses, %d meters in 1 s" % (poses, meters))
+        await ws.send(osc("/notify", "F"))
+        check(await recv_osc(ws, "/done") == ["/notify"], "/notify 0: /done")
+        await asyncio.sleep(0.2)  # bundles already on their way
+        late = 0
+        try:
+            while True:
+                m = await asyncio.wait_for(ws.recv(), 0.5)
+                late += isinstance(m, bytes) and m.startswith(b"#bundle")
+        except asyncio.TimeoutError:
+            pass
+        check(late == 0, "/notify 0 ends the stream (%d bundles after)" % late)
+        await ws.send(osc("/notify", "T"))
+        check(await recv_osc(ws, "/done") == ["/notify"], "subscribed again, then the client goes")
+    # the client gone with its subscription: the server goes on streaming to nobody, and answers
+    await asyncio.sleep(0.3)
+    check(curl(q, "/?HOST_INFO")[0] == 200, "served after a subscribed WebSocket client left")
+
+
 async def websocket_part(server):
     q = server.query_port
     async with websockets.connect("ws://127.0.0.1:%d/" % q, max_size=1 << 20) as ws:
@@ -307,6 +354,7 @@ with Server(versor, patch) as server:
     s.close()
     check(curl(q, "/?HOST_INFO")[0] == 200, "served after the bad requests")
 
+    asyncio.run(websocket_notify(server))
     asyncio.run(websocket_part(server))
     code = server.stop()
     check(code == 0, "SIGTERM: exit 0 (%r)" % code)

@@ -74,8 +74,10 @@ class Navigation {
   cga::Mot home_{1, 0, 0, 0, 0, 0, 0, 0};
 };
 
-// The hub's answer to /handshake: the address space as bundles (each under 8 KB).
-[[nodiscard]] std::vector<std::string> hub_listing(const AddressSpace& space, std::string_view server_name);
+// The hub's answer to /handshake: the address space as bundles (each under 8 KB), every node with its
+// ranges and, given the Scene (the render thread's), its value now.
+[[nodiscard]] std::vector<std::string> hub_listing(const AddressSpace& space, std::string_view server_name,
+                                                   const scene::Scene* scene = nullptr);
 
 // The io description as JSON (versor check --device-config; to be served over HTTP beside OSCQuery).
 [[nodiscard]] std::string device_config(const AddressSpace& space, const scene::Scene& scene, std::string_view name,

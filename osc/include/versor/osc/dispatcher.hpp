@@ -28,6 +28,7 @@
 #include "versor/osc/commands.hpp"
 #include "versor/osc/packet.hpp"
 #include "versor/osc/space.hpp"
+#include "versor/osc/transport.hpp"
 
 namespace versor::osc {
 
@@ -78,6 +79,15 @@ class Dispatcher {
   // The name a /handshake is answered with (devices.hpp).
   std::string hub_name = "versor";
 
+  // The transport (OSC thread): its score's events handed over in pump(), each as a bundle stamped with its
+  // sample. load_score reads a file and checks every event against the tree ("" or the first error).
+  [[nodiscard]] Transport& transport() noexcept { return transport_; }
+  [[nodiscard]] std::string load_score(const std::filesystem::path& file);
+  // /transport/load takes files of this folder only (the patch's); empty: refused.
+  std::filesystem::path score_folder;
+  // /record/score/start and stop: the host's take (none: refused).
+  ScoreTake* score_take = nullptr;
+
   // Counts a refusal and sends /fail <address> <reason: detail> to the peer (any thread that owns the
   // outbox's producer side may call it: the session does for its own refusals).
   static void fail(Outbox& out, Peer to, std::string_view address, Reason r, std::string_view detail);
@@ -97,6 +107,7 @@ class Dispatcher {
   std::string unknown(const AddressSpace& space, std::string_view address);
   void reject(Peer to, std::string_view address, Reason r, const std::string& detail);
   void status_reply(Peer to);
+  bool live_score(Action a, const Command& c, std::int64_t now, Reason& why, std::string& detail);
   bool refresh_space();
 
   audio::Engine& engine_;
@@ -118,6 +129,7 @@ class Dispatcher {
   std::shared_ptr<const AddressSpace> next_space_;
   std::atomic<bool> space_changed_{false};
   std::shared_ptr<const AddressSpace> space_;  // the OSC thread's own copy
+  Transport transport_;
 };
 
 }  // namespace versor::osc

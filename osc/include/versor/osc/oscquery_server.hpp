@@ -88,6 +88,9 @@ class QueryServer {
   std::function<bool(std::string bytes, Peer from)> on_packet;
   // Any thread: an OSC reply to a WebSocket client (a Peer ≥ Server::external_peers).
   void deliver(Peer to, std::string bytes);
+  // Any thread: a packet of the state stream to a WebSocket client that sent /notify 1 (not rate-limited);
+  // false when that client is gone (the OSC server then drops its subscription).
+  [[nodiscard]] bool stream(Peer to, std::string bytes);
 
  private:
   struct Impl;

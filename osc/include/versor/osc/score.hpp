@@ -86,6 +86,11 @@ class ScoreRecorder {
   std::vector<std::pair<std::int64_t, std::string>> lines_;
 };
 
+class Dispatcher;
+// Every event checked against the dispatcher's address space as it would be dispatched: a ScoreError for
+// the first that would be refused, or that a score cannot hold (scored()), naming where and why.
+void check_score(Dispatcher& dispatcher, const Score& score);
+
 struct ScoreRender {
   std::filesystem::path patch;
   double seconds = 10;

@@ -62,6 +62,9 @@ class Server {
   static constexpr Peer external_peers = 1 << 20;
   [[nodiscard]] bool inject(std::string bytes, Peer from);
   std::function<void(Peer, const std::string&)> on_external;
+  // The state stream to an external peer that sent /notify 1 (OSC thread; set before start): false when
+  // the peer is gone, which ends its subscription.
+  std::function<bool(Peer, const std::string&)> on_external_stream;
   // Parses an allow-list entry; false when it is not an IPv4 address or a.b.c.d/n.
   [[nodiscard]] static bool parse_allow(const std::string& entry, std::uint32_t& address, std::uint32_t& mask);
 

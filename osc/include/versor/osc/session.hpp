@@ -70,6 +70,11 @@ class Session {
   std::function<std::string()> record_stop;
   // Messages for the operator (reload errors nobody asked for, the Scene's reports).
   std::function<void(const std::string&)> log;
+  // MIDI input, by the host (midi/ is not a part of osc/): each new Scene after a swap (bind), the Scene
+  // before every step (apply), and /midi/learn <parameter> from a peer ("" when armed, else why not).
+  std::function<void(const scene::Scene&)> on_scene;
+  std::function<void(scene::Scene&)> before_step;
+  std::function<std::string(const std::string& parameter, Peer peer)> midi_learn;
 
  private:
   struct Job {

@@ -61,7 +61,11 @@ enum class Action : std::uint8_t {
   adm,           // an ADM-OSC object's position, gain, mute or width (adm.hpp)
   navigate,      // the device server's navigation vocabulary (devices.hpp)
   handshake,     // a controller app registering with this server as its hub (devices.hpp)
-  handshake_bye  // and unregistering
+  handshake_bye,  // and unregistering
+  midi_learn,     // arms MIDI learn for a parameter (the host's MIDI input)
+  transport_load,  // a score for the transport (transport.hpp)
+  record_score_start,
+  record_score_stop  // the session written as a score
 };
 
 enum class Access : std::uint8_t { read = 1, write = 2, read_write = 3 };
