@@ -197,6 +197,7 @@ struct Clocked {
   versor::audio::Engine& engine;
   std::atomic<bool> running{true};
   std::atomic<std::int64_t> applied_at{0};  // steady-clock ns at the end of the last block that applied one
+  std::atomic<std::int64_t> started_at{0};  // and at its start (when the engine drained its queue)
   std::thread thread;
   explicit Clocked(versor::audio::Engine& e) : engine(e) {
     thread = std::thread([this] {
@@ -214,9 +215,13 @@ struct Clocked {
       while (running.load(std::memory_order_relaxed)) {
         {
           versor::audio::rt::AudioCallbackScope scope;
+          const auto start = Steady::now().time_since_epoch().count();
           const bool waiting = engine.command_queue(1).peek() != nullptr;
           engine.process(out.data(), b);
-          if (waiting) applied_at.store(Steady::now().time_since_epoch().count(), std::memory_order_release);
+          if (waiting) {
+            started_at.store(start, std::memory_order_relaxed);
+            applied_at.store(Steady::now().time_since_epoch().count(), std::memory_order_release);
+          }
         }
         std::this_thread::sleep_until(deadline);
         deadline += period;
@@ -239,7 +244,7 @@ void BM_UntimedLatency(benchmark::State& state) {
   Sender sender(server.port());
   std::mt19937 random(1);
   const double block_s = rig.session->engine().config().block_size / rig.session->engine().config().sample_rate;
-  std::vector<double> seen;
+  std::vector<double> seen, drained, queued;
   int k = 0;
   for (auto _ : state) {
     // a random phase against the audio thread's blocks
@@ -248,9 +253,16 @@ void BM_UntimedLatency(benchmark::State& state) {
     const auto before = audio.applied_at.load();
     const auto t0 = Steady::now();
     sender.send(packet, 1);
+    // when the OSC thread has put it on the engine's queue (or the audio thread already took it)
+    while (rig.session->engine().command_queue(1).peek() == nullptr && audio.applied_at.load() == before)
+      std::this_thread::yield();
+    queued.push_back(std::chrono::duration<double>(Steady::now() - t0).count());
     while (audio.applied_at.load(std::memory_order_acquire) == before) std::this_thread::yield();
     const double s = static_cast<double>(audio.applied_at.load() - t0.time_since_epoch().count()) * 1e-9;
     seen.push_back(s);
+    // the start of the block that took it: the design's part (at most a block period after its arrival,
+    // the OSC thread being prompt) without the block's own rendering
+    drained.push_back(static_cast<double>(audio.started_at.load() - t0.time_since_epoch().count()) * 1e-9);
     state.SetIterationTime(s);
     Command c;
     while (rig.queue.try_pop(c)) {
@@ -263,6 +275,13 @@ void BM_UntimedLatency(benchmark::State& state) {
   state.counters["within_a_block"] =
       static_cast<double>(std::count_if(seen.begin(), seen.end(), [&](double x) { return x <= block_s; })) /
       static_cast<double>(seen.size());
+  std::sort(drained.begin(), drained.end());
+  std::sort(queued.begin(), queued.end());
+  state.counters["queued_max_ms"] = queued.back() * 1e3;  // the OSC thread's part: from the send to the queue
+  state.counters["drained_max_ms"] = drained.back() * 1e3;
+  state.counters["drained_within"] =
+      static_cast<double>(std::count_if(drained.begin(), drained.end(), [&](double x) { return x <= block_s; })) /
+      static_cast<double>(drained.size());
 }
 
 BENCHMARK(BM_SceneParameter);
@@ -301,5 +320,9 @@ int main(int argc, char** argv) {
       std::printf("\nuntimed latency: median %.2f ms, max %.2f ms, %.0f%% within one block (%.2f ms)\n", med,
                   m.counter("BM_UntimedLatency", "max_ms"), 100 * m.counter("BM_UntimedLatency", "within_a_block"),
                   m.counter("BM_UntimedLatency", "block_ms"));
+    if (const double d = m.counter("BM_UntimedLatency", "drained_max_ms"); d >= 0)
+      std::printf("the block that took it started within %.2f ms at most, %.1f%% within one block; on the engine's "
+                  "queue within %.2f ms at most\n",
+                  d, 100 * m.counter("BM_UntimedLatency", "drained_within"), m.counter("BM_UntimedLatency", "queued_max_ms"));
   });
 }

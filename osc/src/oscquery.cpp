@@ -31,6 +31,50 @@ std::string type_of(const Node& n) {
 
 bool takes_range(char t) noexcept { return t == 'f' || t == 'i' || t == 'h' || t == 'd' || t == 'T'; }
 
+// A number as nlohmann writes one: the shortest digits d₁…d_k that read back the same double, with the
+// decimal point after n of them (x = 0.d₁…d_k · 10ⁿ) laid out as its dump does — d…d000.0 when k ≤ n ≤ 15,
+// d.ddd when 0 < n ≤ 15, 0.000ddd when −4 < n ≤ 0, else d.ddde±XX (two exponent digits at least).
+void write_number(double x, std::string& out) {
+  if (!std::isfinite(x)) {
+    out += "null";  // JSON has no infinities
+    return;
+  }
+  if (std::signbit(x)) out += '-', x = -x;
+  if (x == 0) {
+    out += "0.0";
+    return;
+  }
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);  // d.ddde±XX
+  char* e = std::find(buf, r.ptr, 'e');
+  std::string digits(1, buf[0]);
+  if (e - buf > 2) digits.append(buf + 2, e);
+  int exponent = 0;
+  std::from_chars(e + 1 + (e[1] == '+'), r.ptr, exponent);
+  const int k = static_cast<int>(digits.size()), n = exponent + 1;
+  if (k <= n && n <= 15) {
+    out += digits;
+    out.append(static_cast<std::size_t>(n - k), '0');
+    out += ".0";
+  } else if (0 < n && n <= 15) {
+    out.append(digits, 0, static_cast<std::size_t>(n));
+    out += '.';
+    out.append(digits, static_cast<std::size_t>(n));
+  } else if (-4 < n && n <= 0) {
+    out += "0.";
+    out.append(static_cast<std::size_t>(-n), '0');
+    out += digits;
+  } else {
+    out += digits[0];
+    if (k > 1) out += '.', out.append(digits, 1);
+    const int m = n - 1;
+    out += m < 0 ? "e-" : "e+";
+    const std::string ex = std::to_string(m < 0 ? -m : m);
+    if (ex.size() < 2) out += '0';
+    out += ex;
+  }
+}
+
 Json value_json(const std::string& type, const Value& v) {
   Json a = Json::array();
   std::size_t k = 0;
@@ -150,6 +194,91 @@ std::string host_info_json(const HostInfo& info) {
   return j.dump();
 }
 
+namespace {
+
+// A JSON string as nlohmann's dump writes one (UTF-8 kept): the quote, the backslash and the control
+// characters escaped (\b \f \n \r \t, else \u00xx).
+void write_string(std::string_view text, std::string& out) {
+  out += '"';
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          constexpr char hex[] = "0123456789abcdef";
+          out += "\\u00";
+          out += hex[c >> 4];
+          out += hex[c & 15];
+        } else {
+          out += ch;
+        }
+    }
+  }
+  out += '"';
+}
+
+// RANGE, CLIPMODE, UNIT and DESCRIPTION of node n, each as ,"KEY":... when it has it: put()'s keys and
+// values, written straight (the index of a 10,000-node tree in a few ms rather than through a Json each).
+void write_tail(const Node& n, std::string& out) {
+  const std::string type = type_of(n);
+  const bool choice = n.action == Action::mapping_curve;
+  std::string range = "[", clip = "[";
+  bool any = false;
+  std::size_t k = 0;
+  for (std::size_t t = 0; t < type.size(); ++t) {
+    if (t) range += ',', clip += ',';
+    const char c = type[t];
+    if (c == 's' && choice) {
+      range += R"({"VALS":["linear","exponential","db","power"]})";
+      clip += R"("none")";
+      any = true;
+      continue;
+    }
+    if (!takes_range(c) || k >= n.ranges.size()) {
+      range += "null", clip += R"("none")";
+      continue;
+    }
+    const auto [lo, hi] = n.ranges[k++];
+    const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+    if (c == 'T' || (!has_lo && !has_hi)) {
+      range += "null", clip += R"("none")";
+      continue;
+    }
+    const bool integer = c == 'i' || c == 'h';
+    const auto number = [&](double x) {
+      if (integer)
+        range += std::to_string(static_cast<std::int64_t>(x));
+      else
+        write_number(x, range);
+    };
+    range += '{';
+    if (has_lo) range += R"("MIN":)", number(lo);
+    if (has_hi) range += has_lo ? R"(,"MAX":)" : R"("MAX":)", number(hi);
+    range += '}';
+    clip += R"("both")";  // refused outside the range, not clipped: a client keeps within it
+    any = true;
+  }
+  if (any) out += R"(,"RANGE":)" + range + R"(],"CLIPMODE":)" + clip + ']';
+  if (!n.unit.empty()) {
+    out += R"(,"UNIT":[)";
+    for (std::size_t t = 0; t < type.size(); ++t) {
+      if (t) out += ',';
+      write_string(type[t] == 's' ? std::string_view() : std::string_view(n.unit), out);
+    }
+    out += ']';
+  }
+  if (!n.description.empty()) out += R"(,"DESCRIPTION":)", write_string(n.description, out);
+}
+
+}  // namespace
+
 QueryTree::QueryTree(std::shared_ptr<const AddressSpace> space) : space_(std::move(space)) {
   entries_.push_back({"", "/", -1, {}, {}, {}, {}});
   std::unordered_map<std::string, int> at{{"/", 0}};
@@ -181,23 +310,17 @@ QueryTree::QueryTree(std::shared_ptr<const AddressSpace> space) : space_(std::mo
     std::sort(e.children.begin(), e.children.end(), [this](int x, int y) {
       return entries_[static_cast<std::size_t>(x)].name < entries_[static_cast<std::size_t>(y)].name;
     });
-    e.key = Json(e.name).dump();
-    Json head, tail;
-    head["FULL_PATH"] = e.path;
+    write_string(e.name, e.key);
+    // the object's opening up to its VALUE (no closing brace: VALUE, the tail and CONTENTS follow)
+    e.head = R"({"FULL_PATH":)";
+    write_string(e.path, e.head);
     if (e.node >= 0) {
       const Node& n = nodes[static_cast<std::size_t>(e.node)];
-      put(head, "TYPE", n, nullptr);
-      put(head, "ACCESS", n, nullptr);
-      for (std::string_view a : {"RANGE", "CLIPMODE", "UNIT", "DESCRIPTION"}) put(tail, a, n, nullptr);
+      if (const std::string type = type_of(n); !type.empty()) e.head += R"(,"TYPE":)", write_string(type, e.head);
+      e.head += R"(,"ACCESS":)" + std::to_string(static_cast<int>(n.access));
+      write_tail(n, e.tail);
     } else {
-      head["ACCESS"] = 0;
-    }
-    e.head = head.dump();
-    e.head.pop_back();  // the closing brace: VALUE, the rest and CONTENTS follow
-    if (!tail.empty()) {
-      e.tail = tail.dump();
-      e.tail.front() = ',';
-      e.tail.pop_back();
+      e.head += R"(,"ACCESS":0)";
     }
   }
 }
@@ -234,17 +357,6 @@ const Value* value_of(const Snapshot& s, const AddressSpace& space, int node) {
 
 }  // namespace
 
-// A number as nlohmann writes one: the shortest text that reads back the same double, ".0" on an integer.
-void write_number(double x, std::string& out) {
-  if (!std::isfinite(x)) {
-    out += "null";  // JSON has no infinities
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, r.ptr);
-  if (std::find_if(buf, r.ptr, [](char c) { return c == '.' || c == 'e'; }) == r.ptr) out += ".0";
-}
 
 // VALUE's array as put() writes it through nlohmann (the same bytes), without building the object.
 void write_value(const std::string& types, const Value& v, std::string& out) {

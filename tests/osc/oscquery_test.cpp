@@ -34,6 +34,51 @@ Snapshot snapshot_of(const std::shared_ptr<const AddressSpace>& s, std::vector<V
   return Snapshot{s, std::move(v), 1};
 }
 
+// The tree is written straight to text (the index once per tree, the values per request); nlohmann, a
+// JSON library no one here wrote, must read it and write it back to the same bytes — its key order, its
+// escapes, its layout of numbers (1000000000.0, 0.001, 1e-05, 1.5e+20, -0.0) — for awkward numbers,
+// strings and every kind of range.
+TEST(OscQuery, TheTreeIsTheBytesNlohmannWrites) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<Node> nodes = {node("/n/big", "ff", {{-1e9, 1e9}, {1e21, 1.5e300}}),
+                             node("/n/small", "fff", {{1e-5, 0.001}, {-4.9e-324, 2.2250738585072014e-308}, {0.1, 0.3}}),
+                             node("/n/int", "ih", {{-2147483648.0, 2147483647.0}, {-1e15, 1e15}}),
+                             node("/n/open", "ff", {{-inf, 15.848931924611133}, {0, inf}}, "dB"),
+                             node("/n/none", "f", {{-inf, inf}}),
+                             node("/n/truth", "T", {{0, 1}}),
+                             node("/n/text \"quoted\" \\ \t\x01 é", "s", {}, "m/s"),
+                             node("/n/w", "fs", {{1, 2}}, "", Access::write)};
+  Node curve = node("/mapping/0/curve", "s");
+  curve.action = Action::mapping_curve;
+  nodes.push_back(curve);
+  auto s = space_of(std::move(nodes));
+  const QueryTree tree(s);
+  const auto snap = snapshot_of(
+      s, {{{123456789012.0, -0.0}, ""}, {{1e-7, 5e-324, 0.30000000000000004}, ""}, {{-7, 1e15}, ""},
+          {{15.848931924611133, 1e16}, ""}, {{100}, ""}, {{1}, ""}, {{}, "a \"b\"\n"}, {}, {{}, "linear"}});
+  const std::string text = tree.json("/", snap);
+  EXPECT_EQ(Json::parse(text).dump(), text);
+  // and each node's attributes are what put() gives through nlohmann (the answers to ?ATTRIBUTE)
+  const Json j = Json::parse(text);
+  for (const auto& n : s->nodes()) {
+    Json at = j;
+    for (std::size_t k = 1, e; k < n.address.size(); k = e + 1) {
+      e = std::min(n.address.find('/', k), n.address.size());
+      at = Json(at["CONTENTS"][n.address.substr(k, e - k)]);
+    }
+    for (const char* name : {"TYPE", "ACCESS", "VALUE", "RANGE", "CLIPMODE", "UNIT", "DESCRIPTION"}) {
+      std::string body;
+      const int status = tree.attribute(n.address, name, snap, body);
+      if (status == 204) {
+        EXPECT_FALSE(at.contains(name)) << n.address << " " << name;
+        continue;
+      }
+      ASSERT_EQ(status, 200) << n.address << " " << name;
+      EXPECT_EQ(Json::parse(body)[name].dump(), at[name].dump()) << n.address << " " << name;
+    }
+  }
+}
+
 TEST(OscQuery, TreeOfContainersAndNodes) {
   auto s = space_of({node("/b/x", "f", {{0, 1}}, "Hz"), node("/a", "i", {{-3, 7}}), node("/b/x/y", "fff"),
                      node("/b/go", "", {}, "", Access::write)});
