@@ -34,7 +34,11 @@ std::string MidiControl::open(const scene::Scene& scene, const std::vector<std::
   std::set<std::string> named;  // the patch's, each once
   for (const auto& m : scene.patch().midi)
     if (!m.port.empty()) named.insert(m.port);
-  if (given.empty() && !virtual_port && named.empty()) return "";
+  if (given.empty() && !virtual_port && named.empty()) {
+    if (!scene.patch().midi.empty())
+      warnings.push_back("the patch has [[midi]] bindings but no MIDI port is open (--midi-port, --midi-virtual)");
+    return "";
+  }
   state_->input = std::make_unique<midi::MidiInput>();
   midi::MidiInput& in = *state_->input;
   const auto digits = [](const std::string& s) {
