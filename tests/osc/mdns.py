@@ -4,7 +4,7 @@
 # `avahi-browse -rtp` (avahi-utils, a peer no one here wrote) must resolve `versor tone` as _oscjson._tcp
 # at the OSCQuery port and as _osc._udp at the OSC port, and once the server stops the services are gone.
 # Every process started here is stopped here (avahi-daemon's pid file is its fixed /run/avahi-daemon/pid:
-# the test runs alone, and refuses to start when another avahi-daemon runs).
+# the test runs alone; where the machine's own avahi-daemon runs, that one is used instead).
 #   /usr/bin/python3 mdns.py <versor> <tone.toml> <work folder>
 import os, shutil, signal, subprocess, sys, time
 
@@ -59,17 +59,20 @@ def browse(kind):
 
 try:
     if subprocess.run(["pgrep", "-x", "avahi-daemon"], capture_output=True).returncode == 0:
-        check(False, "another avahi-daemon runs: this test starts its own")
-    d = start(["dbus-daemon", "--config-file=" + os.path.join(work, "bus.conf"), "--nofork"], "dbus.log")
-    end = time.time() + 5
-    while not os.path.exists(bus) and time.time() < end:
-        time.sleep(0.05)
-    check(os.path.exists(bus), "a private D-Bus at %s" % bus)
-    a = start(["avahi-daemon", "-f", os.path.join(work, "avahi.conf"), "--no-drop-root", "--no-chroot",
-               "--no-rlimits"], "avahi.log")
-    check(wait_log("avahi.log", "Server startup complete", a), "avahi-daemon started on the loopback")
-
-    os.environ["DBUS_SYSTEM_BUS_ADDRESS"] = env["DBUS_SYSTEM_BUS_ADDRESS"]  # for the server (Popen inherits)
+        # the machine's own responder (its pid file is taken): the server and avahi-browse use it
+        env, own = dict(os.environ), False
+        print("mdns: the running avahi-daemon is used")
+    else:
+        own = True
+        d = start(["dbus-daemon", "--config-file=" + os.path.join(work, "bus.conf"), "--nofork"], "dbus.log")
+        end = time.time() + 5
+        while not os.path.exists(bus) and time.time() < end:
+            time.sleep(0.05)
+        check(os.path.exists(bus), "a private D-Bus at %s" % bus)
+        a = start(["avahi-daemon", "-f", os.path.join(work, "avahi.conf"), "--no-drop-root", "--no-chroot",
+                   "--no-rlimits"], "avahi.log")
+        check(wait_log("avahi.log", "Server startup complete", a), "avahi-daemon started on the loopback")
+        os.environ["DBUS_SYSTEM_BUS_ADDRESS"] = env["DBUS_SYSTEM_BUS_ADDRESS"]  # for the server (Popen inherits)
     server = Server(versor, patch)
     server.args.remove("--no-mdns")
     with server:
@@ -77,10 +80,11 @@ try:
         while time.time() < end and not found:
             found = [f for f in browse("_oscjson._tcp") if f[3] == r"versor\032tone"]
         check(len(found) >= 1, "avahi-browse finds versor tone as _oscjson._tcp (%r)" % found)
-        check(int(found[0][8]) == server.query_port, "at the OSCQuery port %d (%s)" % (server.query_port, found[0][8]))
-        check(found[0][7] == "127.0.0.1", "on the loopback's address (%s)" % found[0][7])
+        check(all(int(f[8]) == server.query_port for f in found), "at the OSCQuery port %d (%r)" % (server.query_port, found))
+        if own:  # our responder answers on the loopback only
+            check(found[0][7] == "127.0.0.1", "on the loopback's address (%s)" % found[0][7])
         udp = [f for f in browse("_osc._udp") if f[3] == r"versor\032tone"]
-        check(len(udp) >= 1 and int(udp[0][8]) == server.port, "and as _osc._udp at the OSC port (%r)" % udp)
+        check(len(udp) >= 1 and all(int(f[8]) == server.port for f in udp), "and as _osc._udp at the OSC port (%r)" % udp)
         server.stop()
         check(server.code == 0, "SIGTERM: exit 0")
     gone, end = True, time.time() + 5
