@@ -332,6 +332,7 @@ void draw(DrawList& out, const Vec& x, const Style& style) {
 
 void draw(DrawList& out, const Mot& m, double size, const Style& style) {
   if (!finite(m) || !std::isfinite(size)) return void(++out.skipped.non_finite);
+  if (!(size > 0)) return void(++out.skipped.zero_size);  // axes of no length: nothing to see
   const sim::Frame<double> f(m);
   const Vec p = f.pos();
   const Rgba axes[3] = {
@@ -344,9 +345,21 @@ void draw(DrawList& out, const Mot& m, double size, const Style& style) {
   }
 }
 
+std::optional<Mot> as_motor(const runtime::Value& v) noexcept {
+  namespace sets = ga::cga_sets;
+  if (v.algebra != runtime::AlgebraId::cga) return std::nullopt;
+  const auto s = v.set;
+  if (s == sets::Mot || s == sets::Rot || s == sets::Trs) return v.to<sets::Mot>();
+  // a product of motors (trs(…) * mot(…)) keeps only the motor blades it reaches: with its scalar part
+  // (bit 0, the blade of mask 0) and a blade beyond it, it is still a versor, drawn as the frame it places
+  if ((s & ~sets::Mot) == 0 && (s & 1) != 0 && (s & ~ga::BladeSet{1}) != 0) return v.to<sets::Mot>();
+  return std::nullopt;
+}
+
 bool draw(DrawList& out, const runtime::Value& v, const Style& style) {
   namespace sets = ga::cga_sets;
   if (v.algebra != runtime::AlgebraId::cga) return ++out.skipped.undrawable, false;
+  if (const auto m = as_motor(v)) return draw(out, *m, style.frame_size, style), true;
   const auto s = v.set;
   if (s == sets::Pnt) return draw(out, v.to<sets::Pnt>(), style), true;
   if (s == sets::Par) return draw(out, v.to<sets::Par>(), style), true;
@@ -360,15 +373,9 @@ bool draw(DrawList& out, const runtime::Value& v, const Style& style) {
   if (s == sets::Drv) return draw(out, v.to<sets::Drv>(), style), true;
   if (s == sets::Tnv) return draw(out, v.to<sets::Tnv>(), style), true;
   if (s == sets::Vec) return draw(out, v.to<sets::Vec>(), style), true;
-  if (s == sets::Mot || s == sets::Rot || s == sets::Trs)
-    return draw(out, v.to<sets::Mot>(), style.frame_size, style), true;
   // a subset of a named type's blades (a point whose no part vanished, a bivector): read as the smallest
   // type that holds it, grade by grade
   const auto within = [s](ga::BladeSet t) { return (s & ~t) == 0; };
-  // a product of motors (trs(…) * mot(…)) keeps only the motor blades it reaches: with its scalar part
-  // (bit 0, the blade of mask 0) and a blade beyond it, it is still a versor, drawn as the frame it places
-  if (within(sets::Mot) && (s & 1) != 0 && (s & ~ga::BladeSet{1}) != 0)
-    return draw(out, v.to<sets::Mot>(), style.frame_size, style), true;
   if (within(sets::Dlp) && !within(sets::Vec)) return draw(out, v.to<sets::Dlp>(), style), true;
   if (within(sets::Pnt)) return draw(out, v.to<sets::Pnt>(), style), true;
   if (within(sets::Drv)) return draw(out, v.to<sets::Drv>(), style), true;

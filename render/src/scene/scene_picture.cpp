@@ -33,6 +33,7 @@ ScenePicture::ScenePicture(const scene::Scene& s) {
   const int n = s.entity_count();
   looks_.resize(static_cast<std::size_t>(n));
   trails_.resize(static_cast<std::size_t>(n));
+  fields_.resize(static_cast<std::size_t>(n));
   const auto& params = s.params();
   for (int i = 1; i < n; ++i) {
     const std::string& name = s.entity(i).name;
@@ -44,6 +45,7 @@ ScenePicture::ScenePicture(const scene::Scene& s) {
     if (const auto* spec = spec_of(s.patch(), name)) {
       l.rows = spec->resolution[0];
       l.columns = spec->resolution[1];
+      l.size = number(spec->size, 1);
       const double seconds = number(spec->trail, 0);
       if (seconds > 0) l.trail = static_cast<std::size_t>(std::ceil(seconds * s.fps())) + 1;
     }
@@ -79,6 +81,11 @@ Vec ScenePicture::anchor(const scene::Scene& s, int i) noexcept {
 }
 
 void ScenePicture::record(const scene::Scene& s) {
+  for (int i = 1; i < s.entity_count() && static_cast<std::size_t>(i) < fields_.size(); ++i) {
+    const auto kind = s.entity(i).kind;
+    if (kind == scene::EntityKind::fluid || kind == scene::EntityKind::hyper_fluid)
+      carry(s, i, fields_[static_cast<std::size_t>(i)]);
+  }
   for (int i = 1; i < s.entity_count(); ++i) {
     const Look& l = looks_[static_cast<std::size_t>(i)];
     if (l.trail == 0) continue;
@@ -109,7 +116,16 @@ void ScenePicture::draw(DrawList& out, const scene::Scene& s) const {
     }
     switch (e.kind) {
       case scene::EntityKind::element:
-        if (const runtime::Value* x = s.shape(i)) render::draw(out, *x, style);
+        if (const runtime::Value* x = s.shape(i)) {
+          // a versor element X is the frame V X its entity's versor V places (the Scene holds V X Ṽ, so
+          // V X = (V X Ṽ) V), with axes of the entity's size; any other element is drawn by its type
+          if (const auto m = as_motor(*x)) {
+            const cga::Mot v(cga::Gen::trs(e.placement.position) * e.placement.rotation);
+            render::draw(out, cga::Mot(*m * v), l.size * e.placement.scale, style);
+          } else {
+            render::draw(out, *x, style);
+          }
+        }
         break;
       case scene::EntityKind::frame:
         render::draw(out, cga::Mot(cga::Gen::trs(e.placement.position) * e.placement.rotation),
@@ -133,7 +149,11 @@ void ScenePicture::draw(DrawList& out, const scene::Scene& s) const {
           }
         break;
       }
-      default:  // fields are drawn by what they carry
+      case scene::EntityKind::fluid:
+      case scene::EntityKind::hyper_fluid:
+        draw_field(out, s, i, style);
+        break;
+      default:  // a sound field has no picture of its own
         break;
     }
     const auto& t = trails_[static_cast<std::size_t>(i)];

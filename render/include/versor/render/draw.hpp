@@ -26,6 +26,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "versor/cga.hpp"
 #include "versor/render/draw_list.hpp"
@@ -76,6 +77,9 @@ void draw(DrawList& out, const cga::Mot& m, double size, const Style& style = {}
 // A run-time value, by its named type (the algebra's CGA types above; a Rot or Trs as the Mot it is).
 // False when the type has no picture (counted as undrawable).
 bool draw(DrawList& out, const runtime::Value& x, const Style& style = {});
+// The motor a run-time value is, when it is one: a Mot, Rot or Trs, or a product of motors that kept only
+// motor blades with its scalar part and another (trs(…) * rot(…)); nothing otherwise.
+[[nodiscard]] std::optional<cga::Mot> as_motor(const runtime::Value& x) noexcept;
 
 // The drawing primitives the element routines share, in world coordinates.
 void arrow(DrawList& out, const cga::Vec& from, const cga::Vec& to, const Style& style);
