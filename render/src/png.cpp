@@ -1,71 +1,106 @@
 // PNG encoding and the writer thread (png.hpp).
 #include "versor/render/png.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 namespace versor::render {
 namespace {
 
-void on_error(png_structp png, png_const_charp message) {
-  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
-  png_longjmp(png, 1);
+// libdeflate at level 2: on rendered pictures faster than its level 1 and than zlib's level 1, and smaller
+// than both (bench/render: BM_EncodePng); one compressor per thread, made on first use.
+struct FreeCompressor {
+  void operator()(libdeflate_compressor* c) const noexcept { libdeflate_free_compressor(c); }
+};
+using Compressor = std::unique_ptr<libdeflate_compressor, FreeCompressor>;
+const Compressor& compressor() {
+  thread_local const Compressor c(libdeflate_alloc_compressor(2));
+  if (!c) throw RenderError("render: PNG encoding failed: no memory for the compressor");
+  return c;
 }
-void on_warning(png_structp, png_const_charp) {}
 
-void append(png_structp png, png_bytep data, png_size_t n) {
-  auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
-  out->insert(out->end(), data, data + n);
+void put32(unsigned char* p, std::uint32_t v) noexcept {
+  p[0] = static_cast<unsigned char>(v >> 24), p[1] = static_cast<unsigned char>(v >> 16);
+  p[2] = static_cast<unsigned char>(v >> 8), p[3] = static_cast<unsigned char>(v);
 }
-void flush(png_structp) {}
+// Closes the chunk of `n` data bytes already at out[at + 8 …]: its length, type and CRC; returns its end.
+std::size_t seal(std::vector<unsigned char>& out, std::size_t at, const char* type, std::size_t n) {
+  put32(out.data() + at, static_cast<std::uint32_t>(n));
+  std::memcpy(out.data() + at + 4, type, 4);
+  put32(out.data() + at + 8 + n, libdeflate_crc32(0, out.data() + at + 4, 4 + n));
+  return at + 12 + n;
+}
+std::size_t chunk(std::vector<unsigned char>& out, std::size_t at, const char* type, const unsigned char* data,
+                  std::size_t n) {
+  if (n > 0) std::memcpy(out.data() + at + 8, data, n);
+  return seal(out, at, type, n);
+}
 
 }  // namespace
 
+// PNG (ISO/IEC 15948): the signature, IHDR, one IDAT of the zlib stream of the rows, IEND; each chunk is
+// its length (big-endian), type, data and the CRC-32 of type and data. Every row is filtered with None
+// (filter byte 0, the RGB bytes as they are): on rendered pictures — flat runs, thin lines — it compresses
+// better than Up and costs no pass (bench/render: BM_EncodePng).
 std::vector<unsigned char> encode_png(const Image& picture) {
-  std::vector<unsigned char> out;
-  out.reserve(picture.rgba.size() / 8);  // most frames fit: no regrowth while zlib writes
-  std::string error;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_error, on_warning);
-  if (!png) throw RenderError("render: libpng could not start");
-  png_infop info = png_create_info_struct(png);
-  std::vector<unsigned char> row(3 * static_cast<std::size_t>(picture.width));
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw RenderError("render: PNG encoding failed: " + error);
+  if (picture.width <= 0 || picture.height <= 0 ||
+      picture.rgba.size() < 4 * static_cast<std::size_t>(picture.width) * static_cast<std::size_t>(picture.height))
+    throw RenderError("render: PNG encoding failed: a picture of " + std::to_string(picture.width) + "x" +
+                      std::to_string(picture.height) + " with " + std::to_string(picture.rgba.size()) + " bytes");
+  const std::size_t w = static_cast<std::size_t>(picture.width), h = static_cast<std::size_t>(picture.height);
+  const std::size_t stride = 1 + 3 * w;
+  // the rows as PNG holds them, one buffer per thread (no allocation once it has the size)
+  thread_local std::vector<unsigned char> rows;
+  rows.resize(stride * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    unsigned char* out = rows.data() + y * stride;
+    const std::uint8_t* src = picture.pixel(0, static_cast<int>(y));
+    *out++ = 0;  // None
+    for (std::size_t x = 0; x < w; ++x, src += 4, out += 3) out[0] = src[0], out[1] = src[1], out[2] = src[2];
   }
-  png_set_write_fn(png, &out, append, flush);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(picture.width), static_cast<png_uint_32>(picture.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // fixed settings: the bytes depend only on the picture (and zlib's version). Level 1 and the Up
-  // filter alone: rendered pictures are mostly flat runs, which these compress nearly as well as level 6
-  // with the adaptive filters, at a fraction of the time (bench/render: BM_EncodePng).
-  png_set_compression_level(png, 1);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-  png_write_info(png, info);
-  for (int y = 0; y < picture.height; ++y) {
-    const std::uint8_t* src = picture.pixel(0, y);
-    for (int x = 0; x < picture.width; ++x) std::memcpy(&row[3 * static_cast<std::size_t>(x)], src + 4 * x, 3);
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
+  const Compressor& z = compressor();
+  std::vector<unsigned char> out(8 + 25 + 12 + libdeflate_zlib_compress_bound(z.get(), rows.size()) + 12);
+  static constexpr unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::memcpy(out.data(), signature, 8);
+  std::size_t at = 8;
+  unsigned char ihdr[13];
+  put32(ihdr, static_cast<std::uint32_t>(w));
+  put32(ihdr + 4, static_cast<std::uint32_t>(h));
+  ihdr[8] = 8;   // bits a sample
+  ihdr[9] = 2;   // RGB
+  ihdr[10] = 0;  // deflate
+  ihdr[11] = 0;  // adaptive filtering (each row names its filter)
+  ihdr[12] = 0;  // not interlaced
+  at = chunk(out, at, "IHDR", ihdr, sizeof ihdr);
+  const std::size_t idat = at;  // the compressed rows go straight into the chunk's data
+  const std::size_t n =
+      libdeflate_zlib_compress(z.get(), rows.data(), rows.size(), out.data() + idat + 8, out.size() - idat - 8 - 12);
+  if (n == 0) throw RenderError("render: PNG encoding failed: the compressed rows did not fit");
+  at = seal(out, idat, "IDAT", n);
+  at = chunk(out, at, "IEND", nullptr, 0);
+  out.resize(at);
   return out;
 }
 
-void write_png(const std::filesystem::path& file, const Image& picture) {
-  const auto bytes = encode_png(picture);
+namespace {
+void write_bytes(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
   std::FILE* f = std::fopen(file.c_str(), "wb");
   if (!f) throw RenderError("render: cannot write " + file.string() + ": " + std::strerror(errno));
   const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) throw RenderError("render: writing " + file.string() + " failed: " + std::strerror(errno));
 }
+}  // namespace
+
+void write_png(const std::filesystem::path& file, const Image& picture) { write_bytes(file, encode_png(picture)); }
 
 Image read_png(const std::filesystem::path& file) {
   png_image image;
@@ -97,6 +132,7 @@ struct PngWriter::Impl {
   std::deque<Job> queue;     // pushed, not yet written
   std::vector<Image> spare;  // buffers to copy the next pictures into
   int depth = 4, busy = 0;
+  PngEncoder encode = encode_png;
   bool stopping = false;
   std::string error;
   long long written = 0;
@@ -113,7 +149,7 @@ struct PngWriter::Impl {
       lock.unlock();
       std::string failure;
       try {
-        write_png(job.file, job.picture);
+        write_bytes(job.file, encode(job.picture));
       } catch (const RenderError& e) {
         failure = e.what();
       }
@@ -129,8 +165,9 @@ struct PngWriter::Impl {
   }
 };
 
-PngWriter::PngWriter(int depth, int threads) : impl_(std::make_unique<Impl>()) {
+PngWriter::PngWriter(int depth, int threads, PngEncoder encode) : impl_(std::make_unique<Impl>()) {
   impl_->depth = std::max(1, depth);
+  if (encode) impl_->encode = encode;
   for (int k = 0; k < std::max(1, threads); ++k) impl_->threads.emplace_back([s = impl_.get()] { s->run(); });
 }
 
@@ -158,6 +195,20 @@ void PngWriter::push(const std::filesystem::path& file, const Image& picture) {
   buffer.rgba.assign(picture.rgba.begin(), picture.rgba.end());
   lock.lock();
   s.queue.push_back({file, std::move(buffer)});
+  s.changed.notify_all();
+}
+
+void PngWriter::exchange(const std::filesystem::path& file, Image& picture) {
+  Impl& s = *impl_;
+  std::unique_lock lock(s.mutex);
+  s.changed.wait(lock, [&] { return static_cast<int>(s.queue.size()) + s.busy < s.depth; });
+  Image buffer;
+  if (!s.spare.empty()) {
+    buffer = std::move(s.spare.back());
+    s.spare.pop_back();
+  }
+  s.queue.push_back({file, std::move(picture)});
+  picture = std::move(buffer);
   s.changed.notify_all();
 }
 
