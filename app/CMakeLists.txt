@@ -31,6 +31,10 @@ if(TARGET versor::osc)
   target_sources(versor PRIVATE src/run.cpp)
   target_link_libraries(versor PRIVATE versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
+  # `versor run`'s window, when the picture is built
+  if(TARGET versor::render AND TARGET versor::scene)
+    target_sources(versor PRIVATE src/live_window.cpp)
+  endif()
 endif()
 
 versor_install(versor versor)

@@ -98,7 +98,10 @@ int main(int argc, char** argv) {
   versor::app::RunOptions run_options;
   auto* run = app.add_subcommand("run", "run a patch live: audio, OSC control, hot reload (docs/osc.md)");
   run->add_option("patch", run_options.patch, "the patch file");
-  run->add_flag("--headless", run_options.headless, "without a window (the only mode in this build)");
+  run->add_flag("--headless", run_options.headless, "without a window: the sound and the control surface alone");
+  run->add_option("--window-size", run_options.window_size, "the window's size WxH (default 1280x720)");
+  run->add_option("--monitor", run_options.monitor, "full screen on this monitor (0: the primary)");
+  run->add_flag("--no-vsync", run_options.no_vsync, "swap without waiting for the display's refresh");
   run->add_option("--audio", run_options.audio, "device (PortAudio, default) or none (a clocked thread, no sound)");
   run->add_option("--device", run_options.device, "the output device: a name, a unique part of one, or an index");
   run->add_option("--host-api", run_options.host_api, "the host API: JACK, ALSA, ...");

@@ -26,6 +26,9 @@
 #include <versor/osc/score.hpp>
 #include <versor/osc/server.hpp>
 #include <versor/osc/session.hpp>
+#ifdef VERSOR_HAVE_RENDER
+#include "live_window.hpp"
+#endif
 
 namespace versor::app {
 namespace {
@@ -160,10 +163,19 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     err << "versor run: a patch is needed (versor run PATCH --headless); a default piece comes later\n";
     return 2;
   }
-  if (!o.headless && !o.print_space && !o.print_device_config) {
-    err << "versor run: only --headless is available in this build (the window comes with the picture)\n";
+  const bool windowed = !o.headless && !o.print_space && !o.print_device_config;
+#ifndef VERSOR_HAVE_RENDER
+  if (windowed) {
+    err << "versor run: only --headless is available in this build (render/ was left out)\n";
     return 2;
   }
+#else
+  LiveWindowOptions window_options{.monitor = o.monitor, .vsync = !o.no_vsync};
+  if (windowed && std::sscanf(o.window_size.c_str(), "%dx%d", &window_options.width, &window_options.height) != 2) {
+    err << "versor run: --window-size is WxH (e.g. 1280x720), not '" << o.window_size << "'\n";
+    return 2;
+  }
+#endif
   if (o.audio != "device" && o.audio != "none") {
     err << "versor run: --audio is device or none, not '" << o.audio << "'\n";
     return 2;
@@ -186,6 +198,19 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     out << osc::device_config(*session->space(), session->scene(), o.name, o.osc_port);
     return 0;
   }
+#ifdef VERSOR_HAVE_RENDER
+  // the window first: without a display nothing else is started (the message points to --headless)
+  std::unique_ptr<LiveWindow> window;
+  if (windowed) {
+    try {
+      const std::string& title = session->scene().patch().name;
+      window = std::make_unique<LiveWindow>(window_options, "versor: " + (title.empty() ? o.patch : title));
+    } catch (const std::exception& e) {
+      err << "versor run: " << e.what() << "\n";
+      return 1;
+    }
+  }
+#endif
   std::unique_ptr<osc::AdmSender> adm_out;
   std::unique_ptr<osc::DeviceClient> device_client;
   try {
@@ -277,22 +302,28 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::signal(SIGPIPE, SIG_IGN);
 
   std::atomic<bool> rendering{true};
-  std::thread render([&] {
-    std::int64_t k = 0;
-    while (rendering.load(std::memory_order_relaxed)) {
-      const std::int64_t start = session->next_start();
-      const std::int64_t now = engine.now();
-      if (now + block >= start) {  // a frame is stepped one block before its first sample is rendered
-        session->frame(session->frame_end(k++));
-        // the values OSCQuery serves, taken between steps (the HTTP thread never reads the Scene)
-        query->publish(session->space(), session->scene(), shared.frames.load(std::memory_order_relaxed));
-        if (adm_out) adm_out->send(session->scene());
-        continue;
-      }
-      const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
-      std::this_thread::sleep_for(std::min<std::chrono::microseconds>(wait, std::chrono::milliseconds(2)));
+  std::int64_t k = 0;
+  // the render loop's one step: a frame is stepped one block before its first sample is rendered; false
+  // (after at most 2 ms of sleep) when none is due yet
+  auto step_due = [&] {
+    const std::int64_t start = session->next_start();
+    const std::int64_t now = engine.now();
+    if (now + block >= start) {
+      session->frame(session->frame_end(k++));
+      // the values OSCQuery serves, taken between steps (the HTTP thread never reads the Scene)
+      query->publish(session->space(), session->scene(), shared.frames.load(std::memory_order_relaxed));
+      if (adm_out) adm_out->send(session->scene());
+      return true;
     }
-  });
+    const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
+    std::this_thread::sleep_for(std::min<std::chrono::microseconds>(wait, std::chrono::milliseconds(2)));
+    return false;
+  };
+  std::thread render;
+  if (!windowed)
+    render = std::thread([&] {
+      while (rendering.load(std::memory_order_relaxed)) (void)step_due();
+    });
   server->start();
   query->start();
   std::unique_ptr<osc::Advertiser> mdns;
@@ -315,9 +346,21 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
         << std::flush;
   }
 
+#ifdef VERSOR_HAVE_RENDER
+  // windowed, the main thread is the render loop (GLFW's windows and events belong to it): every frame due
+  // is stepped, then the picture drawn once; nothing here waits on the audio or the network
+  while (window && !stop_flag.load()) {
+    bool stepped = false;
+    while (!stop_flag.load() && step_due()) {
+      window->stepped(session->scene());
+      stepped = true;
+    }
+    if (stepped && !window->draw(session->scene())) stop_flag = true;  // closed by the user
+  }
+#endif
   auto last = Clock::now();
   std::uint64_t last_received = 0;
-  while (!stop_flag.load()) {
+  while (!windowed && !stop_flag.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (tty && Clock::now() - last >= std::chrono::milliseconds(500)) {
       const double s = std::chrono::duration<double>(Clock::now() - last).count();
@@ -349,7 +392,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     }
   }
   rendering = false;
-  render.join();
+  if (render.joinable()) render.join();
   session->stop(engine.now());
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the releases heard in the recording
   (void)recording.stop();
@@ -359,6 +402,9 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
       << dispatcher.counters().rejected.load() << " rejected, " << dispatcher.counters().late.load() << " late, "
       << shared.deadline_misses.load() << " deadline misses" << (recording.lost() ? ", recording lost frames" : "")
       << "\n";
+#ifdef VERSOR_HAVE_RENDER
+  if (window) out << "versor run: " << window->summary() << "\n";
+#endif
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   return 0;

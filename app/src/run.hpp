@@ -1,5 +1,6 @@
-// `versor run PATCH --headless`: the live server without a window — the patch's Scene stepped at its frame
-// rate and heard through the audio device (PortAudio: --device, --host-api) or, with --audio none, a
+// `versor run PATCH [--headless]`: the live server, in a window (live_window.hpp: the Scene drawn after its
+// steps by the render loop, on the main thread as GLFW wants) unless --headless — the patch's Scene stepped
+// at its frame rate and heard through the audio device (PortAudio: --device, --host-api) or, with --audio none, a
 // clocked thread that renders every block on time with no sound hardware; the OSC server (docs/osc.md:
 // UDP and TCP on --osc-port, bound to --osc-bind, 127.0.0.1 unless told otherwise, an optional allow-list;
 // OSCQuery — the address space as JSON over HTTP, values over a WebSocket — on --oscquery-port, advertised
@@ -37,6 +38,10 @@ struct RunOptions {
   std::string adm_out;               // HOST:PORT: the ADM-OSC objects sent there every frame
   std::string device_server;         // HOST[:PORT]: hand-shake with a device server
   std::string name = "versor";       // as device servers and hub clients see this app
+  // the window (without --headless): its size WxH, full screen on a monitor (−1: windowed), vsync
+  std::string window_size = "1280x720";
+  int monitor = -1;
+  bool no_vsync = false;
 };
 [[nodiscard]] int run_server(const RunOptions& options, std::ostream& out, std::ostream& err);
 

@@ -17,4 +17,17 @@ if(VERSOR_XVFB_RUN)
   add_test(NAME render.window_under_xvfb
            COMMAND ${VERSOR_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:render_tests> --gtest_filter=Window.*)
   set_tests_properties(render.window_under_xvfb PROPERTIES TIMEOUT 120)
+  # `versor run` with its window, as a process: read back by ffmpeg's x11grab, driven by oscsend, stopped by
+  # SIGTERM (tests/render/live_window.py)
+  find_program(VERSOR_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(VERSOR_FFMPEG ffmpeg)
+  find_program(VERSOR_OSCSEND oscsend)
+  if(TARGET versor AND TARGET versor::osc AND TARGET versor::scene AND VERSOR_SYSTEM_PYTHON AND VERSOR_FFMPEG AND
+     VERSOR_OSCSEND)
+    add_test(NAME render.live_window_under_xvfb
+             COMMAND ${VERSOR_XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${VERSOR_SYSTEM_PYTHON}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/live_window.py $<TARGET_FILE:versor>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/patches/dot.toml)
+    set_tests_properties(render.live_window_under_xvfb PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  endif()
 endif()
