@@ -4,5 +4,6 @@ if(NOT TARGET versor::render)
   return()
 endif()
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE versor::render benchmark::benchmark)
+find_package(PNG REQUIRED)  # the encoder before libdeflate, compared
+target_link_libraries(render_bench PRIVATE versor::render benchmark::benchmark PNG::PNG)
 set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

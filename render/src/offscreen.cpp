@@ -133,6 +133,10 @@ struct Offscreen::Impl {
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
   std::unique_ptr<GlRenderer> gl;
   std::vector<std::uint8_t> rows;  // read back bottom-up, flipped into the image
+  bool pending = false;            // a frame drawn by render_next, not yet read back
+
+  void draw(const DrawList& list, const Camera& camera, const Rgba& background);
+  void read(Image& into);
 
   void current() const {
     if (eglGetCurrentContext() != context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
@@ -208,33 +212,59 @@ Image Offscreen::render(const DrawList& list, const Camera& camera, const Rgba& 
   return out;
 }
 
-void Offscreen::render(const DrawList& list, const Camera& camera, const Rgba& background, Image& into) {
-  Impl& s = *impl_;
-  s.current();
-  glBindFramebuffer(GL_FRAMEBUFFER, s.msaa_fbo);
-  glViewport(0, 0, s.width, s.height);
+void Offscreen::Impl::draw(const DrawList& list, const Camera& camera, const Rgba& background) {
+  current();
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  glViewport(0, 0, width, height);
   glClearColor(background.r, background.g, background.b, 1);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  s.gl->draw(list, camera, s.width, s.height);
-  if (s.samples > 1) {  // resolve; with one sample the picture is read where it was drawn
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolve_fbo);
-    glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolve_fbo);
-  } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msaa_fbo);
+  gl->draw(list, camera, width, height);
+  if (samples > 1) {  // resolve; with one sample the picture is read where it was drawn
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
+}
+
+void Offscreen::Impl::read(Image& into) {
+  current();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples > 1 ? resolve_fbo : msaa_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  const std::size_t row = 4 * static_cast<std::size_t>(s.width), size = row * static_cast<std::size_t>(s.height);
-  s.rows.resize(size);
-  glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, s.rows.data());
-  into.width = s.width;
-  into.height = s.height;
+  const std::size_t row = 4 * static_cast<std::size_t>(width), size = row * static_cast<std::size_t>(height);
+  rows.resize(size);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  into.width = width;
+  into.height = height;
   into.rgba.resize(size);
-  for (int y = 0; y < s.height; ++y)  // GL's rows start at the bottom
+  for (int y = 0; y < height; ++y)  // GL's rows start at the bottom
     std::memcpy(into.rgba.data() + row * static_cast<std::size_t>(y),
-                s.rows.data() + row * static_cast<std::size_t>(s.height - 1 - y), row);
+                rows.data() + row * static_cast<std::size_t>(height - 1 - y), row);
+}
+
+void Offscreen::render(const DrawList& list, const Camera& camera, const Rgba& background, Image& into) {
+  Impl& s = *impl_;
+  if (s.pending) throw RenderError("render: a frame of render_next is not read yet: call finish() first");
+  s.draw(list, camera, background);
+  s.read(into);
+}
+
+bool Offscreen::render_next(const DrawList& list, const Camera& camera, const Rgba& background, Image& previous) {
+  Impl& s = *impl_;
+  const bool had = s.pending;
+  if (had) s.read(previous);  // waits for what the rasteriser has left of it
+  s.draw(list, camera, background);
+  glFlush();  // llvmpipe's threads rasterise it from now on, while the caller makes the next list
+  s.pending = true;
+  return had;
+}
+
+bool Offscreen::finish(Image& last) {
+  Impl& s = *impl_;
+  if (!s.pending) return false;
+  s.read(last);
+  s.pending = false;
+  return true;
 }
 
 int Offscreen::width() const noexcept { return impl_->width; }

@@ -227,6 +227,33 @@ TEST(Offscreen, PngRoundTripAndWriterThread) {
   std::filesystem::remove_all(folder);
 }
 
+// Pipelined frames are the frames: each render_next hands back the one before, finish the last, and
+// each equals render() of its list byte for byte (a circle moved along x: every frame differs).
+TEST(Offscreen, PipelinedFramesComeBackInOrderAndEqual) {
+  REQUIRE_EGL();
+  const auto camera = render::Camera::look_at(Vec(0, 0, 5), Vec(0, 0, 0));
+  std::vector<render::DrawList> lists(4);
+  for (int k = 0; k < 4; ++k)
+    render::draw(lists[static_cast<std::size_t>(k)],
+                 Cir(point(1 + 0.3 * k, 0, 0) ^ point(0.3 * k, 1, 0) ^ point(-1 + 0.3 * k, 0, 0)), {.line_width = 2});
+  render::Offscreen screen(W, H);
+  std::vector<render::Image> got;
+  render::Image previous;
+  for (const auto& l : lists)
+    if (screen.render_next(l, camera, black, previous)) got.push_back(previous);
+  EXPECT_THROW((void)screen.render(lists[0], camera, black), render::RenderError);  // one is still pending
+  ASSERT_TRUE(screen.finish(previous));
+  got.push_back(previous);
+  EXPECT_FALSE(screen.finish(previous));
+  ASSERT_EQ(got.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(got[k].rgba, screen.render(lists[k], camera, black).rgba) << "frame " << k;
+    if (k > 0) {
+      EXPECT_NE(got[k].rgba, got[k - 1].rgba);
+    }
+  }
+}
+
 TEST(Offscreen, SizeOutOfRangeIsRefusedWithTheRange) {
   REQUIRE_EGL();
   try {

@@ -54,6 +54,12 @@ class Offscreen {
   [[nodiscard]] Image render(const DrawList& list, const Camera& camera, const Rgba& background);
   // The same into an image whose storage is reused (no allocation once it has the size).
   void render(const DrawList& list, const Camera& camera, const Rgba& background, Image& into);
+  // Pipelined: reads back the frame the last call drew into `previous` (false, and `previous` untouched,
+  // on the first call), then draws this list and flushes without waiting, so the rasteriser works on it
+  // while the caller makes the next list (or steps the Scene). finish() reads the last one back (false
+  // when none is pending); render() refuses while one is.
+  bool render_next(const DrawList& list, const Camera& camera, const Rgba& background, Image& previous);
+  bool finish(Image& last);
 
   [[nodiscard]] int width() const noexcept;
   [[nodiscard]] int height() const noexcept;
