@@ -4,7 +4,7 @@
 # each run's frame times (what the server prints when it stops: median and p99 of the interval between
 # frames and of a frame's work) are printed, then their medians over the runs. Bounded: rounds × 2 runs.
 #   xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 bench/render/live_flood.py build/app/versor \
-#       bench/render/patches/flood_scene.toml [rounds] [seconds]
+#       bench/render/patches/flood_scene.toml [rounds] [seconds] [messages a second, 0: full rate] [address]
 import os, re, signal, socket, statistics, subprocess, sys, time
 
 import liblo
@@ -12,6 +12,8 @@ import liblo
 versor, patch = sys.argv[1:3]
 rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
 seconds = float(sys.argv[4]) if len(sys.argv) > 4 else 4.0
+rate = float(sys.argv[5]) if len(sys.argv) > 5 else 0.0  # messages a second; 0: as fast as the client can
+address = sys.argv[6] if len(sys.argv) > 6 else "/scene/ring_0/color/g"  # a parameter of the patch
 
 
 def free_port():
@@ -36,11 +38,14 @@ def one(flood):
         if flood:
             target = liblo.Address("127.0.0.1", port)
             sender = liblo.Server(0)
-            m = liblo.Message("/scene/ring_0/color/g", 0.5)
+            m = liblo.Message(address, 0.5)
+            t0 = time.time()
             while time.time() < end:
-                for _ in range(500):
+                for _ in range(100):
                     sender.send(target, m)
-                sent += 500
+                sent += 100
+                if rate > 0:  # hold the rate: sleep until the messages sent so far are due
+                    time.sleep(max(0.0, t0 + sent / rate - time.time()))
         else:
             time.sleep(seconds)
         proc.send_signal(signal.SIGTERM)
