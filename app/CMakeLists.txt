@@ -48,6 +48,10 @@ if(TARGET versor::osc)
     target_link_libraries(versor PRIVATE versor::midi)
     target_compile_definitions(versor PRIVATE VERSOR_HAVE_MIDI=1)
   endif()
+  # `versor run`'s window, when the picture is built
+  if(TARGET versor::render AND TARGET versor::scene)
+    target_sources(versor PRIVATE src/live_window.cpp)
+  endif()
 endif()
 
 versor_install(versor versor)
