@@ -77,9 +77,12 @@ try:
                 time.sleep(0.05)
             r = subprocess.run(["jack_connect", seq_name + ":out", to], capture_output=True, text=True)
             check(r.returncode == 0, "jack_connect %s:out %s %s" % (seq_name, to, r.stderr.strip()))
-        line = dump.stdout.readline()
-        m = re.search(r"note on .*pitch\s+(\d+), velocity\s+(\d+)", line)
-        check(m is not None, "jack_midi_dump shows the sequencer's note on (%r)" % line)
+        # the dump may join between a note on and its note off: its first lines can be a note off
+        lines, m = [], None
+        while m is None and len(lines) < 4:
+            lines.append(dump.stdout.readline())
+            m = re.search(r"note on .*pitch\s+(\d+), velocity\s+(\d+)", lines[-1])
+        check(m is not None, "jack_midi_dump shows the sequencer's note on (%r)" % lines)
         note, velocity = int(m.group(1)), int(m.group(2))
         check(note == 60, "the note is 60")
 
