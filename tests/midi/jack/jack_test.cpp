@@ -57,6 +57,14 @@ double param(const scene::Scene& s, std::string_view name) {
   return i ? s.params().get(*i) : std::nan("");
 }
 
+// RtMidi 5.0's ~MidiOutJack frees its ring buffer while JACK's process callback may still be reading it
+// (the tests crashed now and then in jack_ringbuffer_peek). With the port closed first, the callback
+// returns at once; a few JACK cycles later (2.7 ms each) nothing reads the buffer any more.
+void close_then_wait(RtMidiOut& out) {
+  out.closePort();
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
 // The controller: an RtMidiOut on JACK connected to one of our ports.
 class Controller {
  public:
@@ -69,6 +77,9 @@ class Controller {
     EXPECT_TRUE(out_.isPortOpen()) << "no JACK MIDI port named " << port;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the connection is made in JACK's next cycle
   }
+  ~Controller() { close_then_wait(out_); }
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
   void send(Bytes b) { out_.sendMessage(&b); }
 
  private:
@@ -591,7 +602,8 @@ TEST(MidiJack, ListsAndOpensPortsByName) {
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   Bytes m{0xB0, 7, 99};
   source.sendMessage(&m);
-  ASSERT_TRUE(wait_for(input, 1));
+  EXPECT_TRUE(wait_for(input, 1));
+  close_then_wait(source);
 }
 
 }  // namespace
