@@ -1,7 +1,7 @@
 # End to end: `versor run --headless --audio none --record FILE` on the test patch, driven by liblo's
 # oscsend and oscdump and by Python's liblo module — /status.reply checked, the tone's frequency changed
 # from 440 Hz to 660 Hz with oscsend and the change found in the recording (its frequency measured by
-# counting zero crossings), the state stream received by oscdump, SIGTERM: exit 0, a valid WAV, the port
+# counting zero crossings) at the time the message was sent, the state stream received by oscdump, SIGTERM: exit 0, a valid WAV, the port
 # closed.
 #   /usr/bin/python3 end_to_end.py <versor> <tone.toml> <work folder>
 import os, signal, struct, subprocess, sys, time
@@ -28,7 +28,9 @@ try:
         # the state stream, to oscdump's port
         subprocess.run(["oscsend", "localhost", str(server.port), "/notify", "ii", "1", str(dump_port)], check=True)
         time.sleep(1.0)
+        sent_at = time.monotonic()
         subprocess.run(["oscsend", "localhost", str(server.port), "/voice/tone/frequency", "f", "660"], check=True)
+        sent_at = (sent_at + time.monotonic()) / 2 - server.started  # seconds into the recording
         c.send("/sync", 5)
         check(c.wait_for("/synced") == [5], "/synced 5")
         c.send("/voice/tone/frequency", "high")
@@ -85,4 +87,9 @@ def frequency(start, seconds):
 early, late = frequency(0.3, 0.5), frequency(frames / rate - 1.0, 0.5)
 check(abs(early - 440) < 3, "440 Hz before the change (%.1f)" % early)
 check(abs(late - 660) < 3, "660 Hz after it (%.1f)" % late)
+# when: the first of a run of 660 Hz periods (72.7 samples; 440 Hz's are 109.1) — the message's time, as
+# the recording starts with the audio clock, give or take a block or two of scheduling and oscsend's start
+ups = [k for k in range(1, frames) if left[k - 1] < 0 <= left[k]]
+change = next(ups[j] for j in range(len(ups) - 10) if all(ups[i + 1] - ups[i] < 91 for i in range(j, j + 10)))
+check(abs(change / rate - sent_at) < 0.1, "the change heard %.3f s into the recording, sent at %.3f s" % (change / rate, sent_at))
 print("end to end: passed")

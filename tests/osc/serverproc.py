@@ -42,6 +42,7 @@ class Server:
             self.proc.kill()
             raise RuntimeError("the server did not start: " + line + self.proc.stderr.read())
         self.banner = line
+        self.started = time.monotonic()  # the audio clock (and a --record file) started just before the banner
         m = re.search(r"OSCQuery on http\+ws [0-9.]+:([0-9]+)", line)
         self.query_port = int(m.group(1)) if m else None
         return self
