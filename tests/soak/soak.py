@@ -209,6 +209,7 @@ if baseline is None:
 peak = max(r for t, r in rss if t >= warmup) if any(t >= warmup for t, _ in rss) else rss[-1][1]
 print("soak: VmRSS %d KiB at the start, %d KiB after %.0f s (the baseline), at most %d KiB after it, %d KiB at the end"
       % (rss[0][1], baseline, warmup, peak, rss[-1][1]))
+print("soak: VmRSS (KiB) every 30 s: " + " ".join("%d" % r for t, r in rss if int(t) % 30 < 5))
 check(code == 0, "SIGTERM: exit 0 (%r)" % code)
 blocks = a.seconds * 48000 / 256
 allowed = int(allowed_fraction * blocks)
