@@ -34,6 +34,8 @@ nlohmann-json3-dev      osc                        OSCQuery'"'"'s JSON
 libavahi-client-dev     osc                        mDNS/DNS-SD advertisement of the OSC and OSCQuery ports
 curl                    tests:osc                  an HTTP client for the OSCQuery tests
 python3-websockets      tests:osc                  a WebSocket client for the OSCQuery tests
+avahi-daemon            tests:osc                  an mDNS responder the mDNS test starts on a private D-Bus
+avahi-utils             tests:osc                  avahi-browse: finds the server'"'"'s advertisement
 librtmidi-dev           midi                       MIDI through ALSA and JACK
 jackd2                  tests:midi                 the MIDI tests'"'"' dummy JACK server (RtMidi'"'"'s JACK back-end)
 libglfw3-dev            render                     the live window and its GL context
@@ -41,13 +43,14 @@ libegl-dev              render                     offscreen rendering (EGL)
 libepoxy-dev            render                     GL and EGL entry points
 libglm-dev              render                     camera and projection matrices
 libpng-dev              render                     PNG frames
+libdeflate-dev          render                     the PNG frames' compression (faster than zlib's)
 libfreetype-dev         render                     the text overlay'"'"'s glyphs
 fonts-dejavu-core       render                     the text overlay'"'"'s font (DejaVu Sans)
 libegl1                 tests:render               EGL at run time (offscreen tests)
 libegl-mesa0            tests:render               Mesa'"'"'s EGL: the surfaceless platform
 libgl1-mesa-dri         tests:render               llvmpipe, the software GL the tests draw with
 xvfb                    tests:render               an X server for the window tests
-ffmpeg                  tests:render               reads back the MP4 the renderer writes
+ffmpeg                  render,tests:render        versor render'"'"'s video.mp4 (H.264, AAC); the tests read it back (ffprobe)
 '
 
 without="${VERSOR_WITHOUT:-}" tests=1 bench=1 dry=0

@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
 #endif
 
 #ifdef VERSOR_HAVE_AUDIO
-  auto* devices = app.add_subcommand("devices", "list the audio output devices (PortAudio: JACK, ALSA)");
+  auto* devices = app.add_subcommand("devices", "list the audio output devices (PortAudio: JACK, ALSA) and MIDI ports");
+  bool devices_verbose = false;
+  devices->add_flag("--verbose", devices_verbose, "show the sound libraries' own diagnostics too");
 #else
   auto* devices = absent(app, "devices", "audio");
 #endif
@@ -79,18 +81,23 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a patch and print what it holds (docs/patch.md)");
   check->add_option("patch", check_options.patch, "the patch file")->required();
   versor::app::RenderOptions render_options;
-  auto* render = app.add_subcommand("render", "render a patch offline (--audio-only: its sound to DIR/audio.wav)");
-  render->add_option("patch", render_options.patch, "the patch file")->required();
+  auto* render = app.add_subcommand(
+      "render", "render a patch offline: DIR/audio.wav, DIR/frames/NNNNNN.png, DIR/video.mp4 (docs/show.md)");
+  render->add_option("patch", render_options.patch, "the patch file (none: the default piece)");
   render->add_option("--seconds", render_options.seconds, "how long (default 10)");
   render->add_option("--out", render_options.out, "the output folder, or a .wav/.flac file (default out)");
   render->add_flag("--audio-only", render_options.audio_only, "only the sound");
+  render->add_flag("--no-video", render_options.no_video, "the sound and the frames, no video.mp4");
+  render->add_option("--fps", render_options.fps, "frames per second (default: the patch's [render] fps)");
+  render->add_option("--spatialiser", render_options.spatialiser,
+                     "stereo, vbap, ambisonics or binaural (default: the patch's [output])");
   render->add_flag("--quiet", render_options.quiet, "no progress bar");
   render->add_option("--score", render_options.score,
                      "a score of timed OSC messages, text or scsynth's NRT (docs/osc.md, Scores)");
 #ifdef VERSOR_HAVE_RENDER
   versor::app::StillOptions still_options;
   render->add_option("--still", still_options.time, "one picture at this time (s), to --out FILE.png");
-  render->add_option("--size", still_options.size, "the picture's WxH (default: the patch's [render] size)");
+  render->add_option("--size", render_options.size, "the picture's WxH (default: the patch's [render] size)");
   render->add_flag("--names", still_options.names, "label every entity of the still with its name");
 #endif
 #endif
@@ -98,7 +105,10 @@ int main(int argc, char** argv) {
   versor::app::RunOptions run_options;
   auto* run = app.add_subcommand("run", "run a patch live: audio, OSC control, hot reload (docs/osc.md)");
   run->add_option("patch", run_options.patch, "the patch file");
-  run->add_flag("--headless", run_options.headless, "without a window (the only mode in this build)");
+  run->add_flag("--headless", run_options.headless, "without a window: the sound and the control surface alone");
+  run->add_option("--window-size", run_options.window_size, "the window's size WxH (default 1280x720)");
+  run->add_option("--monitor", run_options.monitor, "full screen on this monitor (0: the primary)");
+  run->add_flag("--no-vsync", run_options.no_vsync, "swap without waiting for the display's refresh");
   run->add_option("--audio", run_options.audio, "device (PortAudio, default) or none (a clocked thread, no sound)");
   run->add_option("--device", run_options.device, "the output device: a name, a unique part of one, or an index");
   run->add_option("--host-api", run_options.host_api, "the host API: JACK, ALSA, ...");
@@ -120,6 +130,10 @@ int main(int argc, char** argv) {
   run->add_option("--device-server", run_options.device_server,
                   "hand-shake with the device server at HOST[:PORT] (12000) and take its navigation (docs/osc.md)");
   run->add_option("--name", run_options.name, "the name this app gives device servers and hub clients (versor)");
+  run->add_option("--midi-port", run_options.midi_ports, "open this MIDI input: a name (a part of one) or an index")
+      ->delimiter(',');
+  run->add_flag("--midi-virtual", run_options.midi_virtual, "open a MIDI port of our own (control) for others");
+  run->add_option("--score", run_options.score, "a score the transport plays (/transport/play, /transport/seek)");
 #ifdef VERSOR_HAVE_SCENE
   check->add_flag("--device-config", run_options.print_device_config,
                   "print the patch's io description for a device server (JSON: sources, sinks, mappings) and exit");
@@ -138,7 +152,7 @@ int main(int argc, char** argv) {
   if (*table) return say_absent("table", "runtime");
 #endif
 #ifdef VERSOR_HAVE_AUDIO
-  if (*devices) return versor::app::run_devices(std::cout, std::cerr);
+  if (*devices) return versor::app::run_devices(std::cout, std::cerr, devices_verbose);
 #else
   if (*devices) return say_absent("devices", "audio");
 #endif
@@ -153,6 +167,7 @@ int main(int argc, char** argv) {
 #ifdef VERSOR_HAVE_RENDER
   if (*render && render->count("--still")) {
     still_options.patch = render_options.patch;
+    still_options.size = render_options.size;
     still_options.out = render->count("--out") ? render_options.out : "";
     return versor::app::run_still(still_options, std::cout, std::cerr);
   }

@@ -2,6 +2,8 @@
 // device's callback, or the clocked thread here) — started, watched, and stopped in reverse order.
 #include "run.hpp"
 
+#include "default_piece.hpp"
+
 #include <pthread.h>
 #include <sched.h>
 #include <unistd.h>
@@ -9,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -26,6 +29,13 @@
 #include <versor/osc/score.hpp>
 #include <versor/osc/server.hpp>
 #include <versor/osc/session.hpp>
+#include <versor/osc/transport.hpp>
+#ifdef VERSOR_HAVE_MIDI
+#include "midi_control.hpp"
+#endif
+#ifdef VERSOR_HAVE_RENDER
+#include "live_window.hpp"
+#endif
 
 namespace versor::app {
 namespace {
@@ -155,15 +165,22 @@ class ClockedAudio {
 
 }  // namespace
 
-int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
-  if (o.patch.empty()) {
-    err << "versor run: a patch is needed (versor run PATCH --headless); a default piece comes later\n";
+int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  RunOptions o = options;
+  if (o.patch.empty()) o.patch = default_piece_file();  // no PATCH: the default piece (default_piece.hpp)
+  const bool windowed = !o.headless && !o.print_space && !o.print_device_config;
+#ifndef VERSOR_HAVE_RENDER
+  if (windowed) {
+    err << "versor run: only --headless is available in this build (render/ was left out)\n";
     return 2;
   }
-  if (!o.headless && !o.print_space && !o.print_device_config) {
-    err << "versor run: only --headless is available in this build (the window comes with the picture)\n";
+#else
+  LiveWindowOptions window_options{.monitor = o.monitor, .vsync = !o.no_vsync};
+  if (windowed && std::sscanf(o.window_size.c_str(), "%dx%d", &window_options.width, &window_options.height) != 2) {
+    err << "versor run: --window-size is WxH (e.g. 1280x720), not '" << o.window_size << "'\n";
     return 2;
   }
+#endif
   if (o.audio != "device" && o.audio != "none") {
     err << "versor run: --audio is device or none, not '" << o.audio << "'\n";
     return 2;
@@ -186,6 +203,19 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     out << osc::device_config(*session->space(), session->scene(), o.name, o.osc_port);
     return 0;
   }
+#ifdef VERSOR_HAVE_RENDER
+  // the window first: without a display nothing else is started (the message points to --headless)
+  std::unique_ptr<LiveWindow> window;
+  if (windowed) {
+    try {
+      const std::string& title = session->scene().patch().name;
+      window = std::make_unique<LiveWindow>(window_options, "versor: " + (title.empty() ? o.patch : title));
+    } catch (const std::exception& e) {
+      err << "versor run: " << e.what() << "\n";
+      return 1;
+    }
+  }
+#endif
   std::unique_ptr<osc::AdmSender> adm_out;
   std::unique_ptr<osc::DeviceClient> device_client;
   try {
@@ -203,11 +233,20 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   osc::Dispatcher dispatcher(engine, 1, queue, outbox, shared, osc::AudioClock::live(rate));
   dispatcher.set_space(session->space());
   dispatcher.hub_name = o.name;
-  std::unique_ptr<osc::ScoreRecorder> score;
-  if (!o.record_score.empty()) {
-    score = std::make_unique<osc::ScoreRecorder>(rate);
-    dispatcher.on_accept = [&score](std::int64_t n, const osc::Message& m, osc::Action a) { score->record(n, m, a); };
-  }
+  // scores live: the session recorded (--record-score, /record/score/start), a score played (--score,
+  // /transport/load) from the patch's folder, a frame and two blocks ahead of its samples
+  osc::ScoreTake score(rate);
+  if (!o.record_score.empty()) (void)score.start(o.record_score);
+  dispatcher.on_accept = [&score](std::int64_t n, const osc::Message& m, osc::Action a) { score.record(n, m, a); };
+  dispatcher.score_take = &score;
+  dispatcher.score_folder = std::filesystem::absolute(o.patch).parent_path();
+  dispatcher.transport().set_ahead(
+      static_cast<std::int64_t>(std::ceil(rate / session->scene().fps())) + 2 * static_cast<std::int64_t>(block));
+  if (!o.score.empty())
+    if (const std::string e = dispatcher.load_score(o.score); !e.empty()) {
+      err << "versor run: " << e << "\n";
+      return 1;
+    }
   session->on_space = [&](std::shared_ptr<const osc::AddressSpace> s) { dispatcher.set_space(std::move(s)); };
   std::mutex log_mutex;
   const bool tty = isatty(STDERR_FILENO) && !o.quiet;
@@ -244,6 +283,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   query->on_packet = [&server](std::string bytes, osc::Peer from) { return server->inject(std::move(bytes), from); };
   server->on_external = [&query](osc::Peer to, const std::string& bytes) { query->deliver(to, bytes); };
+  server->on_external_stream = [&query](osc::Peer to, const std::string& bytes) { return query->stream(to, bytes); };
 
   Recording recording(engine.output_channels(), rate, o.record);
   std::unique_ptr<ClockedAudio> clocked;
@@ -270,6 +310,26 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   }
   session->record_start = [&](const std::string& p) { return recording.start(p); };
   session->record_stop = [&] { return recording.stop(); };
+#ifdef VERSOR_HAVE_MIDI
+  // MIDI: the ports opened, the bindings made now and at every swap, applied before every step
+  MidiControl midi(outbox);
+  {
+    std::vector<std::string> warnings;
+    if (const std::string e = midi.open(session->scene(), o.midi_ports, o.midi_virtual, warnings); !e.empty()) {
+      err << "versor run: " << e << "\n";
+      return 1;
+    }
+    for (const auto& w : warnings) session->log(w);
+  }
+  session->on_scene = [&midi](const scene::Scene& s) { midi.bind(s); };
+  session->before_step = [&midi](scene::Scene& s) { midi.apply(s); };
+  session->midi_learn = [&](const std::string& p, osc::Peer peer) { return midi.learn(p, peer, session->scene()); };
+#else
+  if (!o.midi_ports.empty() || o.midi_virtual) {
+    err << "versor run: MIDI is not in this build (midi/ was left out)\n";
+    return 2;
+  }
+#endif
 
   stop_flag = false;
   std::signal(SIGINT, on_stop_signal);
@@ -277,22 +337,28 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::signal(SIGPIPE, SIG_IGN);
 
   std::atomic<bool> rendering{true};
-  std::thread render([&] {
-    std::int64_t k = 0;
-    while (rendering.load(std::memory_order_relaxed)) {
-      const std::int64_t start = session->next_start();
-      const std::int64_t now = engine.now();
-      if (now + block >= start) {  // a frame is stepped one block before its first sample is rendered
-        session->frame(session->frame_end(k++));
-        // the values OSCQuery serves, taken between steps (the HTTP thread never reads the Scene)
-        query->publish(session->space(), session->scene(), shared.frames.load(std::memory_order_relaxed));
-        if (adm_out) adm_out->send(session->scene());
-        continue;
-      }
-      const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
-      std::this_thread::sleep_for(std::min<std::chrono::microseconds>(wait, std::chrono::milliseconds(2)));
+  std::int64_t k = 0;
+  // the render loop's one step: a frame is stepped one block before its first sample is rendered; false
+  // (after at most 2 ms of sleep) when none is due yet
+  auto step_due = [&] {
+    const std::int64_t start = session->next_start();
+    const std::int64_t now = engine.now();
+    if (now + block >= start) {
+      session->frame(session->frame_end(k++));
+      // the values OSCQuery serves, taken between steps (the HTTP thread never reads the Scene)
+      query->publish(session->space(), session->scene(), shared.frames.load(std::memory_order_relaxed));
+      if (adm_out) adm_out->send(session->scene());
+      return true;
     }
-  });
+    const auto wait = std::chrono::microseconds((start - block - now) * 1000000 / rate);
+    std::this_thread::sleep_for(std::min<std::chrono::microseconds>(wait, std::chrono::milliseconds(2)));
+    return false;
+  };
+  std::thread render;
+  if (!windowed)
+    render = std::thread([&] {
+      while (rendering.load(std::memory_order_relaxed)) (void)step_due();
+    });
   server->start();
   query->start();
   std::unique_ptr<osc::Advertiser> mdns;
@@ -311,13 +377,34 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
         << ", " << rate << " Hz, blocks of " << block << ", " << engine.output_channels() << " channels"
         << (o.record.empty() ? "" : "; recording to " + o.record)
         << (adm_out ? "; ADM-OSC to " + o.adm_out : std::string())
-        << (device_client ? "; device server " + o.device_server : std::string()) << "\n"
+        << (device_client ? "; device server " + o.device_server : std::string())
+#ifdef VERSOR_HAVE_MIDI
+        << (midi.active() ? "; MIDI from " + [&] {
+             std::string names;
+             for (const auto& n : midi.port_names()) names += (names.empty() ? "" : ", ") + n;
+             return names;
+           }()
+                          : std::string())
+#endif
+        << "\n"
         << std::flush;
   }
 
+#ifdef VERSOR_HAVE_RENDER
+  // windowed, the main thread is the render loop (GLFW's windows and events belong to it): every frame due
+  // is stepped, then the picture drawn once; nothing here waits on the audio or the network
+  while (window && !stop_flag.load()) {
+    bool stepped = false;
+    while (!stop_flag.load() && step_due()) {
+      window->stepped(session->scene());
+      stepped = true;
+    }
+    if (stepped && !window->draw(session->scene())) stop_flag = true;  // closed by the user
+  }
+#endif
   auto last = Clock::now();
   std::uint64_t last_received = 0;
-  while (!stop_flag.load()) {
+  while (!windowed && !stop_flag.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (tty && Clock::now() - last >= std::chrono::milliseconds(500)) {
       const double s = std::chrono::duration<double>(Clock::now() - last).count();
@@ -341,15 +428,10 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   mdns.reset();
   query->stop();
   server->stop();
-  if (score) {
-    try {
-      score->write(o.record_score);
-    } catch (const std::exception& e) {
-      err << "versor run: " << e.what() << "\n";
-    }
-  }
+  if (score.recording())
+    if (const std::string e = score.stop(); !e.empty()) err << "versor run: " << e << "\n";
   rendering = false;
-  render.join();
+  if (render.joinable()) render.join();
   session->stop(engine.now());
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the releases heard in the recording
   (void)recording.stop();
@@ -359,6 +441,9 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
       << dispatcher.counters().rejected.load() << " rejected, " << dispatcher.counters().late.load() << " late, "
       << shared.deadline_misses.load() << " deadline misses" << (recording.lost() ? ", recording lost frames" : "")
       << "\n";
+#ifdef VERSOR_HAVE_RENDER
+  if (window) out << "versor run: " << window->summary() << "\n";
+#endif
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   return 0;
