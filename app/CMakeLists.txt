@@ -31,6 +31,11 @@ if(TARGET versor::osc)
   target_sources(versor PRIVATE src/run.cpp)
   target_link_libraries(versor PRIVATE versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
+  # the browser surface's files (web/), served as they are: from the source tree until installed
+  target_compile_definitions(versor PRIVATE VERSOR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+  if(VERSOR_INSTALL)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/web)
+  endif()
 endif()
 
 versor_install(versor versor)

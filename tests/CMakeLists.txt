@@ -6,7 +6,7 @@ include(GoogleTest)
 add_library(versor_test_support INTERFACE)
 target_include_directories(versor_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/ga ${CMAKE_CURRENT_SOURCE_DIR}/geo)
 
-foreach(part ga geo sim runtime audio scene osc render midi docs install)
+foreach(part ga geo sim runtime audio scene osc render midi web docs install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST VERSOR_WITHOUT)
     add_subdirectory(${part})
   endif()

@@ -48,6 +48,8 @@ libegl-mesa0            tests:render               Mesa'"'"'s EGL: the surfacele
 libgl1-mesa-dri         tests:render               llvmpipe, the software GL the tests draw with
 xvfb                    tests:render               an X server for the window tests
 ffmpeg                  tests:render               reads back the MP4 the renderer writes
+chromium                tests:osc                  the browser surface'"'"'s tests (tests/web): a real browser, headless
+nodejs                  tests:osc                  runs the browser tests and npm (puppeteer-core drives Chromium)
 '
 
 without="${VERSOR_WITHOUT:-}" tests=1 bench=1 dry=0
@@ -95,15 +97,30 @@ while read -r package uses why; do
   fi
 done <<<"$table"
 
+# The browser tests' npm packages (tests/web/package.json, pinned by its package-lock.json): npm ci when the
+# tests of osc/ are built and what is installed is older than the lock.
+npm_step() {
+  { [ "$tests" = 1 ] && part_built osc && [ -f tests/web/package-lock.json ]; } || return 0
+  [ tests/web/node_modules/.package-lock.json -nt tests/web/package-lock.json ] && return 0
+  echo "make deps: npm ci in tests/web (puppeteer-core, for the browser tests)"
+  [ "$dry" = 0 ] || return 0
+  if ! command -v npm >/dev/null; then
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends npm
+  fi
+  (cd tests/web && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+}
+sudo=()
+[ "$(id -u)" = 0 ] || sudo=(sudo)
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "make deps: the $count packages this build needs are installed"
+  npm_step
   exit 0
 fi
 for i in "${!missing[@]}"; do echo "make deps: installing ${missing[$i]} (for ${reasons[$i]})"; done
-[ "$dry" = 0 ] || exit 0
-sudo=()
-[ "$(id -u)" = 0 ] || sudo=(sudo)
+[ "$dry" = 0 ] || { npm_step; exit 0; }
 # jackd2 asks whether to allow real-time priority; answered here (no), so the install never waits.
 echo "jackd2 jackd/tweak_rt_limits boolean false" | "${sudo[@]}" debconf-set-selections
 "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
 "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_step

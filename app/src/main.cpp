@@ -119,6 +119,8 @@ int main(int argc, char** argv) {
                   "send every ADM-OSC object's /adm/obj/N/aed and /xyz to HOST:PORT each frame (docs/osc.md, ADM-OSC)");
   run->add_option("--device-server", run_options.device_server,
                   "hand-shake with the device server at HOST[:PORT] (12000) and take its navigation (docs/osc.md)");
+  run->add_option("--web-root", run_options.web_root,
+                  "the browser surface's folder, served at /web/ (default: the installed web/, docs/browser.md)");
   run->add_option("--name", run_options.name, "the name this app gives device servers and hub clients (versor)");
 #ifdef VERSOR_HAVE_SCENE
   check->add_flag("--device-config", run_options.print_device_config,

@@ -33,6 +33,22 @@ namespace {
 namespace osc = ::versor::osc;
 using Clock = std::chrono::steady_clock;
 
+// The browser surface's folder: asked for, else installed beside the executable (share/versor/web), else
+// the source tree's (a build that was not installed); empty when none is there.
+std::string web_folder(const std::string& asked) {
+  if (!asked.empty()) return asked;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "versor" / "web";
+    if (std::filesystem::exists(installed / "index.html", ec)) return installed.string();
+  }
+#ifdef VERSOR_WEB_DIR
+  if (std::filesystem::exists(std::filesystem::path(VERSOR_WEB_DIR) / "index.html", ec)) return VERSOR_WEB_DIR;
+#endif
+  return {};
+}
+
 std::atomic<bool> stop_flag{false};
 extern "C" void on_stop_signal(int) { stop_flag.store(true); }
 
@@ -236,7 +252,8 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
                           .allow = o.osc_allow,
                           .host = {.name = "versor: " + (patch_name.empty() ? stem : patch_name),
                                    .osc_ip = o.osc_bind,
-                                   .osc_port = server->port()}},
+                                   .osc_port = server->port()},
+                          .web_root = web_folder(o.web_root)},
         shared);
   } catch (const std::exception& e) {
     err << "versor run: " << e.what() << "\n";

@@ -37,6 +37,7 @@ struct RunOptions {
   std::string adm_out;               // HOST:PORT: the ADM-OSC objects sent there every frame
   std::string device_server;         // HOST[:PORT]: hand-shake with a device server
   std::string name = "versor";       // as device servers and hub clients see this app
+  std::string web_root;              // the browser surface's folder (docs/browser.md); empty: the installed one
 };
 [[nodiscard]] int run_server(const RunOptions& options, std::ostream& out, std::ostream& err);
 

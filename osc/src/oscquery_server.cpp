@@ -7,6 +7,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <deque>
+#include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -14,7 +15,9 @@
 #include <thread>
 #include <unordered_map>
 
+#include "versor/osc/page.hpp"
 #include "versor/osc/server.hpp"
+#include "versor/osc/web_files.hpp"
 
 namespace versor::osc {
 namespace {
@@ -77,6 +80,7 @@ struct QueryServer::Impl {
   std::atomic<std::int64_t> wanted_until{0};
   std::atomic<int> ws_clients{0};
   bool closed = false;  // stopped: nothing more is posted
+  std::string layout = "{}";  // the browser surface's /web/layout.json (page.hpp), of the newest patch
 
   // the render thread's
   std::shared_ptr<const AddressSpace> published;
@@ -147,6 +151,7 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
   std::shared_ptr<http::response<http::string_body>> response;
   net::steady_timer timer;
   bool upgraded = false;
+  bool page_response = false;  // the answer is the browser surface's (web_headers)
 
   Http(Impl& impl, tcp::socket socket) : m(impl), stream(std::move(socket)), timer(*impl.io) { ++m.connections; }
   ~Http() {
@@ -154,6 +159,7 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
   }
 
   void read() {
+    page_response = false;
     parser.emplace();
     parser->header_limit(static_cast<std::uint32_t>(m.options.max_header));
     parser->body_limit(m.options.max_body);
@@ -195,6 +201,7 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
       m.counters.bad_requests.fetch_add(1, std::memory_order_relaxed);
       return error(http::status::bad_request, "not an OSC path: " + std::string(target.substr(0, q)), false);
     }
+    if (web(path, query)) return;  // the browser surface's files
     while (path.size() > 1 && path.back() == '/') path.pop_back();
     if (query == "HOST_INFO") return answer(http::status::ok, host_info_json(m.options.host));
     // values wanted: the snapshot of a frame at least as new as this request's
@@ -232,17 +239,51 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
     answer(static_cast<http::status>(status), std::move(body));
   }
 
+  // The browser surface: /web/... served from the web folder, /web/layout.json generated, and a browser's
+  // GET / sent to /web/ (an OSCQuery client asks for JSON, not text/html). False: not one of these.
+  bool web(const std::string& path, std::string_view query) {
+    const bool page = path == "/web" || path.rfind("/web/", 0) == 0;
+    const bool browser = path == "/" && query.empty() &&
+                         request[http::field::accept].find("text/html") != beast::string_view::npos;
+    if (!page && !browser) return false;
+    page_response = true;
+    if (browser || path == "/web") {
+      answer(http::status::found, "", false, "/web/");
+      return true;
+    }
+    WebFile f;
+    if (path == "/web/layout.json") {
+      std::lock_guard lock(m.mutex);
+      f = {200, "application/json", m.layout};
+    } else if (m.options.web_root.empty()) {
+      f = {404, "application/json",
+           nlohmann::ordered_json{{"ERROR", "this server has no browser surface (versor run --web-root)"},
+                                  {"PATH", path}}
+               .dump()};
+    } else {
+      f = web_file(m.options.web_root, std::string_view(path).substr(4));
+    }
+    if (f.status == 200) m.counters.files.fetch_add(1, std::memory_order_relaxed);
+    if (f.status == 404) m.counters.not_found.fetch_add(1, std::memory_order_relaxed);
+    if (f.status == 403) m.counters.bad_requests.fetch_add(1, std::memory_order_relaxed);
+    answer(static_cast<http::status>(f.status), std::move(f.body), false, "", f.type);
+    return true;
+  }
+
   void error(http::status status, const std::string& why, bool close_after) {
     answer(status, nlohmann::ordered_json{{"ERROR", why}}.dump(), close_after);
   }
 
-  void answer(http::status status, std::string body, bool close_after = false) {
+  void answer(http::status status, std::string body, bool close_after = false, const std::string& location = {},
+              const std::string& type = "application/json") {
     response = std::make_shared<http::response<http::string_body>>(status, request.version() ? request.version() : 11);
     response->set(http::field::server, "versor");
     if (status != http::status::no_content) {
-      response->set(http::field::content_type, "application/json");
+      response->set(http::field::content_type, type);
       response->body() = std::move(body);
     }
+    if (!location.empty()) response->set(http::field::location, location);
+    if (page_response) web_headers(*response);
     if (status == http::status::method_not_allowed) response->set(http::field::allow, "GET");
     response->keep_alive(!close_after && request.keep_alive());
     response->prepare_payload();
@@ -252,6 +293,14 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
       self->request = {};
       self->read();
     });
+  }
+
+  // The page's files: always asked again (a restarted server may serve new ones), never guessed at, and
+  // nothing but this server's own files and WebSocket reached from them.
+  static void web_headers(http::response<http::string_body>& r) {
+    r.set(http::field::cache_control, "no-cache");
+    r.set("X-Content-Type-Options", "nosniff");
+    r.set("Content-Security-Policy", "default-src 'self'; connect-src 'self'; img-src 'self' data:");
   }
 
   void close() {
@@ -273,6 +322,8 @@ struct QueryServer::Impl::Ws : std::enable_shared_from_this<Ws> {
   std::deque<std::pair<std::string, bool>> queue;                 // (bytes, binary)
   std::size_t queued = 0;
   bool writing = false, open = false, dropped = false;
+  bool bundled = false;  // the browser surface's socket (ws://host/web/): a frame's values in one bundle
+  std::string bundle;    // the values of this snapshot so far, when bundled
   double tokens;
   Clock::time_point refill = Clock::now();
 
@@ -399,15 +450,40 @@ struct QueryServer::Impl::Ws : std::enable_shared_from_this<Ws> {
       if ((*s.space)[i].value_types.empty() || (last && same_value(*last, v))) continue;
       last = v;
       m.counters.pushed.fetch_add(1, std::memory_order_relaxed);
-      send(value_message((*s.space)[i], v), true);
+      if (bundled)
+        add_to_bundle(value_message((*s.space)[i], v));
+      else
+        send(value_message((*s.space)[i], v), true);
     }
+    if (bundled) send_bundle();
+  }
+
+  // The browser surface's values: one OSC bundle (timetag 1, "immediately") a snapshot rather than a
+  // WebSocket frame a value, so that a page keeps up with hundreds of values a frame; at most
+  // max_ws_message bytes a bundle (more are sent as further bundles).
+  void add_to_bundle(const std::string& message) {
+    if (!bundle.empty() && bundle.size() + 4 + message.size() > m.options.max_ws_message) send_bundle();
+    if (bundle.empty()) bundle.assign("#bundle\0\0\0\0\0\0\0\0\1", 16);
+    const auto n = static_cast<std::uint32_t>(message.size());
+    const char size[4] = {static_cast<char>(n >> 24), static_cast<char>(n >> 16), static_cast<char>(n >> 8),
+                          static_cast<char>(n)};
+    bundle.append(size, 4);
+    bundle += message;
+  }
+  void send_bundle() {
+    if (bundle.empty()) return;
+    send(std::move(bundle), true);
+    bundle.clear();
   }
 };
 
 void QueryServer::Impl::Http::upgrade() {
   upgraded = true;
   --m.connections;
-  std::make_shared<Ws>(m, std::move(stream))->start(std::move(request));
+  auto ws = std::make_shared<Ws>(m, std::move(stream));
+  const std::string_view target(request.target().data(), request.target().size());
+  ws->bundled = target == "/web" || target.rfind("/web/", 0) == 0;  // the browser surface's socket
+  ws->start(std::move(request));
 }
 
 void QueryServer::Impl::accept() {
@@ -478,6 +554,8 @@ QueryServer::QueryServer(QueryOptions options, Shared& shared)
   if (!ec) m.acceptor->listen(net::socket_base::max_listen_connections, ec);
   if (ec) throw std::runtime_error("cannot listen on " + where + " (OSCQuery, TCP): " + ec.message());
   port_ = m.acceptor->local_endpoint().port();
+  if (std::error_code fe; !m.options.web_root.empty() && !std::filesystem::is_directory(m.options.web_root, fe))
+    throw std::runtime_error("--web-root: '" + m.options.web_root + "' is not a folder (the browser surface's files)");
 }
 
 QueryServer::~QueryServer() { stop(); }
@@ -513,9 +591,11 @@ void QueryServer::publish(std::shared_ptr<const AddressSpace> space, const scene
   Impl& m = *impl_;
   if (space != m.published) {
     m.published = space;
+    std::string layout = page_layout(scene.patch()).json;  // a new tree: perhaps a new patch
     {
       std::lock_guard lock(m.mutex);
       m.current = space;
+      m.layout = std::move(layout);
     }
     m.post([&m, space] { m.space_changed(space); });
   }

@@ -9,6 +9,7 @@
 #include "versor/osc/adm.hpp"
 #include "versor/osc/dispatcher.hpp"
 #include "versor/osc/packet.hpp"
+#include "versor/osc/page.hpp"
 
 namespace versor::osc {
 namespace {
@@ -38,6 +39,7 @@ bool inside(const std::filesystem::path& folder, const std::filesystem::path& fi
 std::vector<std::string> osc_errors(const vs::Patch& p) {
   std::vector<std::string> out = adm_bindings(p).errors;
   for (const auto& e : navigation_spec(p).errors) out.push_back(e);
+  for (const auto& e : page_layout(p).errors) out.push_back(e);  // the browser surface's [[osc.page]]
   return out;
 }
 

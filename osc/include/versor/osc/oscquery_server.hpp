@@ -19,6 +19,10 @@
 // {"COMMAND": "PATH_ADDED" | "PATH_REMOVED" | "PATH_CHANGED", "DATA": path}. A client that stops
 // answering pings (idle past ws_idle) or cannot keep up (more than ws_queue_bytes waiting) is dropped.
 //
+// The browser surface (docs/browser.md): the files of `web_root` under /web/ as they are (GET /web/ is its
+// index.html; only the file types of a page; nothing outside the folder), /web/layout.json the patch's
+// page layout (page.hpp), and a browser's GET / (Accept: text/html) redirected to /web/.
+//
 //     versor::osc::QueryServer q({.bind = "127.0.0.1", .port = 57131, .host = {"versor", "127.0.0.1", 57130}}, shared);
 //     q.on_packet = [&](std::string p, versor::osc::Peer from) { return server.inject(std::move(p), from); };
 //     server.on_external = [&](versor::osc::Peer to, const std::string& p) { q.deliver(to, p); };
@@ -54,12 +58,14 @@ struct QueryOptions {
   std::size_t ws_queue_bytes = 4 << 20;
   double reply_rate = 200, reply_burst = 100;  // OSC replies per second per WebSocket client
   std::chrono::seconds interest{2};            // snapshots are taken while a request was this recent
+  std::string web_root;                        // the browser surface's folder (web/); empty: none served
 };
 
 struct QueryCounters {
   std::atomic<std::uint64_t> requests{0}, not_found{0}, bad_requests{0}, bad_methods{0}, headers_too_large{0},
       bodies_too_large{0}, bad_upgrades{0}, not_allowed{0}, refused_connections{0}, websockets{0}, dropped_clients{0},
-      pushed{0}, packets{0}, packets_refused{0}, replies_suppressed{0}, notifications{0}, stale_answers{0};
+      pushed{0}, packets{0}, packets_refused{0}, replies_suppressed{0}, notifications{0}, stale_answers{0},
+      files{0};  // the browser surface's files served
 };
 
 class QueryServer {
