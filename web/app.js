@@ -12,7 +12,7 @@ const $ = (id) => document.getElementById(id);
 const stats = {
   builds: 0,
   built: null, // the first build's end: every control made, with the tree's values
-  interactive: null, // the first frame drawn after it
+  interactive: null, // the first screenful of controls drawn, the page taking input
   valued: null, // the first build's every readable control has had its value
   connected: false,
   controls: 0,
@@ -70,8 +70,31 @@ async function fetchJson(path) {
 }
 
 // The tree and the layout read again; controls of nodes that did not change kept (with their values),
-// the others made; LISTEN for the new, IGNORE for the gone.
+// the others made; LISTEN for the new, IGNORE for the gone. A first build is made a screenful at a time
+// (the page answers and draws in between), so that a large tree's first controls come at once.
+let building = null;
+let again = false;
 async function rebuild() {
+  if (building) {
+    again = true; // a change while building: once more after this one
+    return building;
+  }
+  building = (async () => {
+    do {
+      again = false;
+      await build();
+    } while (again);
+  })();
+  try {
+    await building;
+  } finally {
+    building = null;
+  }
+}
+
+const CHUNK = 60; // controls made between two frames on a first build
+
+async function build() {
   const [tree, lay] = await Promise.all([fetchJson("/"), fetchJson("/web/layout.json").catch(() => ({}))]);
   layout = lay || {};
   const fresh = new Map(nodesOf(tree).map((n) => [n.address, n]));
@@ -83,59 +106,72 @@ async function rebuild() {
     }
   }
   nodes = fresh;
+  const first = controls.size === 0;
   const { groups, missing } = arrange([...nodes.values()], layout, generated);
-  const made = [];
+  document.title = (typeof layout.title === "string" && layout.title ? layout.title + " — " : "") + "versor";
+  $("title").textContent = typeof layout.title === "string" ? layout.title : "";
+  $("layout").hidden = !Array.isArray(layout.controls);
+  $("layout").textContent = generated ? "the patch's page" : "all controls";
+  // what the layout names that the tree has not: said, not hidden
+  const warn = $("missing");
+  warn.textContent = missing.length ? "not in the address space: " + missing.join(", ") : "";
+  warn.hidden = missing.length === 0;
+  view.sounding = new Set(Array.isArray(layout.sounding) ? layout.sounding.map(String) : []);
+  view.keep(new Set([...nodes.keys()].map((a) => (/^\/scene\/([^/]+)\//.exec(a) || [])[1]).filter(Boolean)));
+
   const root = $("controls");
-  const sections = [];
-  for (const g of groups) {
+  const cells = [];
+  const sections = groups.map((g) => {
     const box = document.createElement("details");
     box.open = true;
     box.className = "group " + g.kind;
     box.dataset.group = g.key;
     const title = document.createElement("summary");
     title.textContent = g.title;
-    box.append(title);
     const grid = document.createElement("div");
     grid.className = "grid";
-    for (const { node, label } of g.items) {
+    box.append(title, grid);
+    for (const item of g.items) cells.push([grid, item]);
+    return box;
+  });
+  const listen = (c) => {
+    if (!((c.node.access & 1) && c.node.types)) return;
+    if (stats.valued === null) waitingFor.add(c.node.address);
+    text("LISTEN", c.node.address);
+  };
+  const fill = (from, to) => {
+    for (let i = from; i < to; ++i) {
+      const [grid, { node, label }] = cells[i];
       let c = controls.get(node.address);
       if (!c) {
         c = makeControl(node, label, send, stats);
         controls.set(node.address, c);
-        made.push(c);
+        listen(c);
       }
       grid.append(c.el);
     }
-    box.append(grid);
-    sections.push(box);
-  }
-  // what the layout names that the tree has not: said, not hidden
-  const warn = $("missing");
-  warn.textContent = missing.length ? "not in the address space: " + missing.join(", ") : "";
-  warn.hidden = missing.length === 0;
-  root.replaceChildren(...sections);
-  // controls left out of a patch's layout still follow the tree (the scene view needs the positions)
-  const shown = new Set([...controls.keys()]);
-  for (const address of [...controls.keys()]) if (!nodes.has(address)) controls.delete(address);
-  for (const c of made) if ((c.node.access & 1) && c.node.types) text("LISTEN", c.node.address);
-  for (const n of nodes.values())
-    if (!shown.has(n.address) && /^\/scene\/[^/]+\/(position|orientation)$/.test(n.address) && (n.access & 1)) {
-      shown.add(n.address);
-      text("LISTEN", n.address);
+  };
+  if (!first) {
+    fill(0, cells.length);
+    root.replaceChildren(...sections);
+  } else {
+    root.replaceChildren(...sections);
+    for (let i = 0; i < cells.length; i += CHUNK) {
+      fill(i, Math.min(cells.length, i + CHUNK));
+      if (i === 0 && stats.interactive === null)
+        // interactive: the first screenful drawn with the tree's values, and input taken
+        requestAnimationFrame(() => setTimeout(() => (stats.interactive = performance.now())));
+      if (i + CHUNK < cells.length) await new Promise((r) => setTimeout(r));
     }
-  view.sounding = new Set(Array.isArray(layout.sounding) ? layout.sounding.map(String) : []);
-  view.keep(new Set([...nodes.keys()].map((a) => (/^\/scene\/([^/]+)\//.exec(a) || [])[1]).filter(Boolean)));
-  document.title = (typeof layout.title === "string" && layout.title ? layout.title + " — " : "") + "versor";
-  $("title").textContent = typeof layout.title === "string" ? layout.title : "";
-  $("layout").hidden = !Array.isArray(layout.controls);
-  $("layout").textContent = generated ? "the patch's page" : "all controls";
+  }
+  // positions and orientations left out of a patch's layout still followed (the scene view draws them)
+  for (const n of nodes.values())
+    if (!controls.has(n.address) && /^\/scene\/[^/]+\/(position|orientation)$/.test(n.address) && (n.access & 1))
+      text("LISTEN", n.address);
   stats.controls = controls.size;
   stats.builds += 1;
   if (stats.built === null) {
     stats.built = performance.now();
-    // interactive: the first frame with every control (and the tree's values) drawn, and input taken
-    requestAnimationFrame(() => setTimeout(() => (stats.interactive = performance.now())));
-    waitingFor = new Set(made.filter((c) => (c.node.access & 1) && c.node.types).map((c) => c.node.address));
     if (waitingFor.size === 0) stats.valued = stats.built;
   }
 }
@@ -181,7 +217,8 @@ function frame() {
     if (c) {
       c.set(values);
       stats.applied += 1;
-      if (waitingFor.delete(address) && waitingFor.size === 0 && stats.valued === null) stats.valued = performance.now();
+      if (waitingFor.delete(address) && waitingFor.size === 0 && stats.valued === null && stats.built !== null)
+        stats.valued = performance.now();
     }
   }
   pending.clear();

@@ -1,6 +1,6 @@
 // The browser surface under load, in headless Chromium against `versor run --headless --audio none`: a
-// patch of 500-odd nodes becomes interactive (every control drawn with the tree's values, the WebSocket
-// open), and while python3-liblo sets 100 nodes 60 times a second the page keeps drawing frames and
+// patch of 500-odd nodes becomes interactive (the first screenful of controls drawn with the tree's
+// values, the WebSocket open; the rest made a screenful a frame), and while python3-liblo sets 100 nodes 60 times a second the page keeps drawing frames and
 // answering, and ends showing the last values sent. The figures (ms from the navigation's start; frame
 // intervals; the page's answers) are printed, not asserted: the machine is shared (docs/browser.md quotes
 // them).
@@ -37,19 +37,22 @@ try {
   // interactive: loads measured from the navigation's start (the page's own clock), median of 3
   const interactive = [],
     valued = [],
-    loaded = [];
+    loaded = [],
+    built = [];
   for (let i = 0; i < 3; ++i) {
     await page.goto(server.url + "/web/", { waitUntil: "load" });
     await waitFor("every value pushed", () => page.evaluate(() => window.versorPage.valued !== null && window.versorPage.interactive !== null), 5000);
     const s = await page.evaluate(() => [window.versorPage.interactive, window.versorPage.valued, window.versorPage.controls,
-      performance.getEntriesByType("navigation")[0].loadEventStart]);
+      performance.getEntriesByType("navigation")[0].loadEventStart, window.versorPage.built]);
     check(s[2] === nodes.size, `${s[2]} controls for ${nodes.size} nodes`);
     interactive.push(s[0]);
     valued.push(s[1]);
     loaded.push(s[3]);
+    built.push(s[4]);
   }
   say(`${nodes.size} nodes, ms from the navigation's start: the page's files loaded ${loaded.map((x) => x.toFixed(0)).join(", ")}; ` +
-    `interactive (every control drawn with the tree's values, the WebSocket open) ${interactive.map((x) => x.toFixed(0)).join(", ")}; ` +
+    `interactive (the first screenful of controls drawn with the tree's values, the WebSocket open) ${interactive.map((x) => x.toFixed(0)).join(", ")}; ` +
+    `every control made ${built.map((x) => x.toFixed(0)).join(", ")}; ` +
     `every LISTEN answered ${valued.map((x) => x.toFixed(0)).join(", ")}`);
   // the figures are the report (the machine is shared: speed is not asserted), only a page that never
   // becomes usable fails
@@ -74,6 +77,12 @@ for k in range(ticks):
     liblo.send(t, b)
     time.sleep(max(0, start + (k + 1) / 60 - time.monotonic()))
 `;
+  // the display frames of the page at rest, to compare
+  const idle = await page.evaluate(() => new Promise((done) => {
+    const t = [];
+    const f = (x) => (t.push(x), t.length < 61 ? requestAnimationFrame(f) : done(t.slice(1).map((v, i) => v - t[i])));
+    requestAnimationFrame(f);
+  }));
   await page.evaluate(() => {
     window.frameTimes = [];
     const f = (t) => {
@@ -104,7 +113,7 @@ for k in range(ticks):
   const gaps = frames.slice(1).map((t, i) => t - frames[i]);
   gaps.sort((x, y) => x - y);
   const p95 = gaps[Math.floor(gaps.length * 0.95)];
-  say(`100 nodes at 60/s for ${ticks / 60} s: ${received - received0} packets received by the page; frames every ${median(gaps).toFixed(1)} ms (median), 95% within ${p95.toFixed(1)} ms, longest ${gaps[gaps.length - 1].toFixed(1)} ms; the page answered in ${median(answers).toFixed(1)} ms (median), ${Math.max(...answers).toFixed(1)} ms at most`);
+  say(`100 nodes at 60/s for ${ticks / 60} s: ${received - received0} packets received by the page; frames every ${median(gaps).toFixed(1)} ms (median; ${median(idle).toFixed(1)} ms at rest), 95% within ${p95.toFixed(1)} ms, longest ${gaps[gaps.length - 1].toFixed(1)} ms; the page answered in ${median(answers).toFixed(1)} ms (median), ${Math.max(...answers).toFixed(1)} ms at most`);
   check(frames.length >= 10, "the page drew " + frames.length + " frames in " + ticks / 60 + " s of updates");
   check((await server.stop()) === 0, "versor run did not exit 0: " + server.stderr);
   console.log("web.load: passed");
