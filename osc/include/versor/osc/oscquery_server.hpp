@@ -21,7 +21,8 @@
 //
 // The browser surface (docs/browser.md): the files of `web_root` under /web/ as they are (GET /web/ is its
 // index.html; only the file types of a page; nothing outside the folder), /web/layout.json the patch's
-// page layout (page.hpp), and a browser's GET / (Accept: text/html) redirected to /web/.
+// page layout (page.hpp), and a browser's GET / (Accept: text/html) redirected to /web/. A WebSocket
+// opened at /web/ (the page's) gets each snapshot's changed values as one OSC bundle, not a frame each.
 //
 //     versor::osc::QueryServer q({.bind = "127.0.0.1", .port = 57131, .host = {"versor", "127.0.0.1", 57130}}, shared);
 //     q.on_packet = [&](std::string p, versor::osc::Peer from) { return server.inject(std::move(p), from); };
