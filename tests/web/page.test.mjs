@@ -1,7 +1,8 @@
 // The browser surface in headless Chromium (Debian's, driven by puppeteer-core) against `versor run
 // --headless --audio none`: the page is served by the OSCQuery server and lays itself out from its tree
 // (one control for each node, the kind by type and range, grouped), shows the patch's layout with its
-// names as text, moves the server's values (read back by curl) and follows values set by oscsend; a value
+// names as text, moves the server's values (read back by curl: a slider, a pose's ball, a phone's pad
+// touched) and follows values set by oscsend; a value
 // out of range or of the wrong type gets the /fail a UDP client gets; a slider's change is heard within
 // 20 ms (the recording's onset against the server's own wall-clock-to-sample map); a reload adds and
 // removes controls without a page reload; the page reconnects and rebuilds across a server restart.
@@ -18,6 +19,17 @@ const patch = path.join(dir, "stage.toml");
 fs.copyFileSync(path.join(patches, "stage.toml"), patch);
 const take = path.join(dir, "take.wav");
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+// an element scrolled into view and its box once the page has settled (groups off screen are laid out
+// only when they come near it: content-visibility)
+async function boxOf(el) {
+  for (let last = null; ; ) {
+    await el.scrollIntoView();
+    await el.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const b = await el.boundingBox();
+    if (last && b.x === last.x && b.y === last.y) return b;
+    last = b;
+  }
+}
 const step = (what) => console.log("web.page: " + what);
 
 const puppeteer = await importPuppeteer();
@@ -88,8 +100,7 @@ try {
 
   // a slider moved: the server's value is the slider's (exponential: 1 Hz · 20000^(s/1000)), read by curl
   const slider = await page.$('[data-address="/voice/tone/frequency"] input[type=range]');
-  await slider.scrollIntoView();
-  const box = await slider.boundingBox();
+  const box = await boxOf(slider);
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2);
   await page.mouse.down();
   await page.mouse.move(box.x + box.width * 0.7, box.y + box.height / 2, { steps: 5 });
@@ -111,6 +122,46 @@ try {
     c.querySelector(".value").textContent === "330 Hz" && c.querySelector("input").value === String(Math.round(Math.log(330) / Math.log(20000) * 1000))));
   step("oscsend's 330 Hz shown, the slider where 330 Hz is");
 
+  // the pose's ball dragged: the server's orientation turns, its position stays (the page's motor
+  // M = T R read back through the server's own position and orientation nodes)
+  const ball = await page.$('[data-address="/scene/ball/pose"] canvas');
+  const bb = await boxOf(ball);
+  await page.mouse.move(bb.x + bb.width / 2, bb.y + bb.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(bb.x + bb.width / 2 + 30, bb.y + bb.height / 2 + 20, { steps: 6 });
+  await page.mouse.up();
+  const valueOf = (address) => curl(a.url + address + "?VALUE").then((t) => JSON.parse(t).VALUE);
+  const turned = await waitFor("the ball's orientation turned", async () => {
+    const r = await valueOf("/scene/ball/orientation");
+    return Math.abs(r[0]) < 0.9999 ? r : null;
+  });
+  const kept = await valueOf("/scene/ball/position");
+  check(Math.hypot(kept[0], kept[1], kept[2] + 2) < 1e-4, "the pose's drag moved the ball: " + kept);
+  check(Math.abs(Math.hypot(...turned) - 1) < 1e-4, "the rotor sent is not a unit: " + turned);
+  step(`the pose's ball dragged: orientation ${turned.map((x) => x.toFixed(3)).join(" ")}, position kept at ${kept.join(" ")}`);
+
+  // a phone (touch, a narrow screen) beside the desktop: the patch's layout, its position pad moved by a finger
+  const phone = await browser.newPage();
+  await phone.setViewport({ width: 390, height: 844, isMobile: true, hasTouch: true });
+  await phone.goto(a.url + "/web/", { waitUntil: "load" });
+  await waitFor("the phone's page", () => phone.evaluate(() => window.versorPage.valued !== null));
+  const pad = await phone.$('[data-address="/scene/ball/position"] .pad');
+  const pb = await boxOf(pad);
+  const [u, w] = [0.75, 0.25]; // 5 m right, 5 m ahead (z = −5) on the pad's ±10 m
+  await phone.touchscreen.touchStart(pb.x + pb.width / 2, pb.y + pb.height / 2);
+  await phone.touchscreen.touchMove(pb.x + pb.width * u, pb.y + pb.height * w);
+  await phone.touchscreen.touchEnd();
+  let at = null;
+  const moved = await waitFor("the finger's position at the server", async () => {
+    const p = (at = await valueOf("/scene/ball/position"));
+    // a touch lands on a whole pixel: within one of the pad's 170 px (0.12 m)
+    return Math.abs(p[0] - 5) < 0.15 && Math.abs(p[2] + 5) < 0.15 && Math.abs(p[1]) < 1e-4 ? p : null;
+  }).catch(async (e) => fail(e.message + ": " + at + "; the phone sent " + JSON.stringify(await phone.evaluate(() => window.versorPage.inputs))));
+  const wide = await phone.evaluate(() => document.documentElement.scrollWidth);
+  check(wide <= 390, "the phone's page is wider than its screen: " + wide + " px");
+  await phone.close();
+  step(`a finger on the phone's pad: the ball at ${moved.map((x) => x.toFixed(3)).join(" ")}; the page ${wide} px wide`);
+
   // wrong input from the page: the /fail a UDP client (python3-liblo) gets for the same message
   for (const [tag, v] of [["f", 1e6], ["s", "loud"]]) {
     const before = await page.evaluate(() => window.versorPage.fails.length);
@@ -126,8 +177,7 @@ try {
   // a slider's change heard: the onset of the ping in the recording against a timetagged calibration
   // (a bundle at wall time Tc is applied at the sample the server renders at Tc)
   const ping = await page.$('[data-address="/voice/ping/gain_db"] input[type=range]');
-  await ping.scrollIntoView();
-  const pbox = await ping.boundingBox();
+  const pbox = await boxOf(ping);
   const Tc = Date.now() + 300;
   await page.evaluate((Tc) => {
     window.versor.sendAt(Tc, "/voice/ping/gain_db", [["f", 0]]);
