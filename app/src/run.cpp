@@ -245,6 +245,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::unique_ptr<osc::QueryServer> query;
   const std::string stem = std::filesystem::path(o.patch).stem().string();
   const std::string& patch_name = session->scene().patch().name;
+  const std::string web = web_folder(o.web_root);  // the browser surface's files (docs/browser.md)
   try {
     query = std::make_unique<osc::QueryServer>(
         osc::QueryOptions{.bind = o.osc_bind,
@@ -253,7 +254,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
                           .host = {.name = "versor: " + (patch_name.empty() ? stem : patch_name),
                                    .osc_ip = o.osc_bind,
                                    .osc_port = server->port()},
-                          .web_root = web_folder(o.web_root)},
+                          .web_root = web},
         shared);
   } catch (const std::exception& e) {
     err << "versor run: " << e.what() << "\n";
@@ -324,7 +325,7 @@ int run_server(const RunOptions& o, std::ostream& out, std::ostream& err) {
     out << "versor run: " << o.patch << " — OSC on udp+tcp " << o.osc_bind << ":" << server->port()
         << (o.osc_bind == "127.0.0.1" ? " (this machine only: --osc-bind 0.0.0.0 for others)" : "")
         << (o.osc_allow.empty() ? "" : ", allowed clients only") << "; OSCQuery on http+ws " << o.osc_bind << ":"
-        << query->port() << "; audio " << (device ? "on " + device->device().name : std::string("none (clocked)"))
+        << query->port() << (web.empty() ? "" : " (the browser surface at /web/)") << "; audio " << (device ? "on " + device->device().name : std::string("none (clocked)"))
         << ", " << rate << " Hz, blocks of " << block << ", " << engine.output_channels() << " channels"
         << (o.record.empty() ? "" : "; recording to " + o.record)
         << (adm_out ? "; ADM-OSC to " + o.adm_out : std::string())

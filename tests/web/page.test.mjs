@@ -8,6 +8,7 @@
 // removes controls without a page reload; the page reconnects and rebuilds across a server restart.
 //
 //     node page.test.mjs VERSOR PATCH_DIR OTHER_PATCH
+import { spawnSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
 import { check, chromium, fail, curl, freePort, importPuppeteer, median, oscsend, pythonReply, readWav, scratch, Server,
@@ -31,6 +32,12 @@ async function boxOf(el) {
   }
 }
 const step = (what) => console.log("web.page: " + what);
+
+// a --web-root that is not a folder: one message and exit 1, before anything is served
+const bad = spawnSync(versor, ["run", patch, "--headless", "--audio", "none", "--quiet", "--osc-port", "0", "--oscquery-port", "0",
+  "--no-mdns", "--web-root", path.join(dir, "nothing")], { encoding: "utf8", timeout: 15000 });
+check(bad.status === 1 && bad.stderr.includes(`--web-root: '${path.join(dir, "nothing")}' is not a folder`),
+  "a bad --web-root: exit " + bad.status + ", " + bad.stderr);
 
 const puppeteer = await importPuppeteer();
 const oscPort = await freePort();
