@@ -31,7 +31,10 @@ if(TARGET versor::osc)
   target_sources(versor PRIVATE src/run.cpp)
   target_link_libraries(versor PRIVATE versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
-  # the browser surface's files (web/), served as they are: from the source tree until installed
+endif()
+
+# the browser surface's files (web/), served by `versor run` as they are: from the source tree until installed
+if(TARGET versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
   if(VERSOR_INSTALL)
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/web)

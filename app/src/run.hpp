@@ -34,10 +34,10 @@ struct RunOptions {
   bool quiet = false;                // no status line even on a terminal
   bool print_space = false;          // print the address space (Markdown) and exit
   bool print_device_config = false;  // print the io description (JSON, osc/devices.hpp) and exit
+  std::string web_root;              // the browser surface's folder (docs/browser.md); empty: the installed one
   std::string adm_out;               // HOST:PORT: the ADM-OSC objects sent there every frame
   std::string device_server;         // HOST[:PORT]: hand-shake with a device server
   std::string name = "versor";       // as device servers and hub clients see this app
-  std::string web_root;              // the browser surface's folder (docs/browser.md); empty: the installed one
 };
 [[nodiscard]] int run_server(const RunOptions& options, std::ostream& out, std::ostream& err);
 

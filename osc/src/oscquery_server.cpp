@@ -77,10 +77,10 @@ struct QueryServer::Impl {
   std::mutex mutex;
   std::shared_ptr<const Snapshot> latest;
   std::shared_ptr<const AddressSpace> current;  // the newest address space published
+  std::string layout = "{}";  // the browser surface's /web/layout.json (page.hpp), of the newest patch
   std::atomic<std::int64_t> wanted_until{0};
   std::atomic<int> ws_clients{0};
   bool closed = false;  // stopped: nothing more is posted
-  std::string layout = "{}";  // the browser surface's /web/layout.json (page.hpp), of the newest patch
 
   // the render thread's
   std::shared_ptr<const AddressSpace> published;
