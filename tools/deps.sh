@@ -34,6 +34,8 @@ nlohmann-json3-dev      osc                        OSCQuery'"'"'s JSON
 libavahi-client-dev     osc                        mDNS/DNS-SD advertisement of the OSC and OSCQuery ports
 curl                    tests:osc                  an HTTP client for the OSCQuery tests
 python3-websockets      tests:osc                  a WebSocket client for the OSCQuery tests
+chromium                tests:osc                  the browser surface'"'"'s tests (tests/web): a real browser, headless
+nodejs                  tests:osc                  runs the browser tests and npm (puppeteer-core drives Chromium)
 librtmidi-dev           midi                       MIDI through ALSA and JACK
 jackd2                  tests:midi                 the MIDI tests'"'"' dummy JACK server (RtMidi'"'"'s JACK back-end)
 libglfw3-dev            render                     the live window and its GL context
@@ -48,8 +50,6 @@ libegl-mesa0            tests:render               Mesa'"'"'s EGL: the surfacele
 libgl1-mesa-dri         tests:render               llvmpipe, the software GL the tests draw with
 xvfb                    tests:render               an X server for the window tests
 ffmpeg                  tests:render               reads back the MP4 the renderer writes
-chromium                tests:osc                  the browser surface'"'"'s tests (tests/web): a real browser, headless
-nodejs                  tests:osc                  runs the browser tests and npm (puppeteer-core drives Chromium)
 '
 
 without="${VERSOR_WITHOUT:-}" tests=1 bench=1 dry=0
