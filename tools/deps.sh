@@ -33,9 +33,9 @@ libboost-dev            osc                        Boost.Beast and Asio: OSCQuer
 nlohmann-json3-dev      osc                        OSCQuery'"'"'s JSON
 libavahi-client-dev     osc                        mDNS/DNS-SD advertisement of the OSC and OSCQuery ports
 curl                    tests:osc                  an HTTP client for the OSCQuery tests
-python3-websockets      tests:osc                  a WebSocket client for the OSCQuery tests
 chromium                tests:osc                  the browser surface'"'"'s tests (tests/web): a real browser, headless
 nodejs                  tests:osc                  runs the browser tests and npm (puppeteer-core drives Chromium)
+python3-websockets      tests:osc                  a WebSocket client for the OSCQuery tests
 librtmidi-dev           midi                       MIDI through ALSA and JACK
 jackd2                  tests:midi                 the MIDI tests'"'"' dummy JACK server (RtMidi'"'"'s JACK back-end)
 libglfw3-dev            render                     the live window and its GL context
