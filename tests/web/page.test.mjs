@@ -78,6 +78,17 @@ try {
     "a name became HTML: " + JSON.stringify(html));
   step("the patch's layout shown, its names as text");
 
+  // the meters: /status's fields, and the output's levels where the server streams them to the page
+  // (/notify 1 over the WebSocket): a bar per channel of the stereo output, or the server's refusal
+  const meters = await waitFor("the meters", () => page.evaluate(() => {
+    const load = document.querySelector('[data-meter="load"]').textContent;
+    const bars = document.querySelectorAll(".levels .bar").length;
+    const refused = window.versorPage.fails.some((f) => f[0] === "/notify");
+    return load.endsWith(" %") && (bars > 0 || refused) ? { load, bars, refused } : null;
+  }));
+  check(meters.refused || meters.bars === 2, "level bars for " + meters.bars + " channels, not the output's 2");
+  step(`meters: DSP load ${meters.load}; ${meters.refused ? "no levels (the server streams none to a WebSocket)" : "a level bar for each of the 2 channels"}`);
+
   // the generated layout: one control for each node of the tree curl reads
   await page.click("#layout");
   const nodes = treeNodes(JSON.parse(await curl(a.url + "/")));
