@@ -54,6 +54,14 @@ if(TARGET versor::osc)
   endif()
 endif()
 
+# the browser surface's files (web/), served by `versor run` as they are: from the source tree until installed
+if(TARGET versor::osc)
+  target_compile_definitions(versor PRIVATE VERSOR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+  if(VERSOR_INSTALL)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/web)
+  endif()
+endif()
+
 versor_install(versor versor)
 
 if(VERSOR_BUILD_TESTS)

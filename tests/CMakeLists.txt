@@ -11,3 +11,7 @@ foreach(part ga geo sim runtime audio scene osc render midi show patches soak do
     add_subdirectory(${part})
   endif()
 endforeach()
+# the browser surface's tests (web/ is static files, not a part: tests/web needs osc/)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/web/CMakeLists.txt)
+  add_subdirectory(web)
+endif()

@@ -33,6 +33,8 @@ libboost-dev            osc                        Boost.Beast and Asio: OSCQuer
 nlohmann-json3-dev      osc                        OSCQuery'"'"'s JSON
 libavahi-client-dev     osc                        mDNS/DNS-SD advertisement of the OSC and OSCQuery ports
 curl                    tests:osc                  an HTTP client for the OSCQuery tests
+chromium                tests:osc                  the browser surface'"'"'s tests (tests/web): a real browser, headless
+nodejs                  tests:osc                  runs the browser tests and npm (puppeteer-core drives Chromium)
 python3-websockets      tests:osc                  a WebSocket client for the OSCQuery tests
 avahi-daemon            tests:osc                  an mDNS responder the mDNS test starts on a private D-Bus
 avahi-utils             tests:osc                  avahi-browse: finds the server'"'"'s advertisement
@@ -98,15 +100,30 @@ while read -r package uses why; do
   fi
 done <<<"$table"
 
+# The browser tests' npm packages (tests/web/package.json, pinned by its package-lock.json): npm ci when the
+# tests of osc/ are built and what is installed is older than the lock.
+npm_step() {
+  { [ "$tests" = 1 ] && part_built osc && [ -f tests/web/package-lock.json ]; } || return 0
+  [ tests/web/node_modules/.package-lock.json -nt tests/web/package-lock.json ] && return 0
+  echo "make deps: npm ci in tests/web (puppeteer-core, for the browser tests)"
+  [ "$dry" = 0 ] || return 0
+  if ! command -v npm >/dev/null; then
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends npm
+  fi
+  (cd tests/web && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+}
+sudo=()
+[ "$(id -u)" = 0 ] || sudo=(sudo)
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "make deps: the $count packages this build needs are installed"
+  npm_step
   exit 0
 fi
 for i in "${!missing[@]}"; do echo "make deps: installing ${missing[$i]} (for ${reasons[$i]})"; done
-[ "$dry" = 0 ] || exit 0
-sudo=()
-[ "$(id -u)" = 0 ] || sudo=(sudo)
+[ "$dry" = 0 ] || { npm_step; exit 0; }
 # jackd2 asks whether to allow real-time priority; answered here (no), so the install never waits.
 echo "jackd2 jackd/tweak_rt_limits boolean false" | "${sudo[@]}" debconf-set-selections
 "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
 "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_step

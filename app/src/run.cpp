@@ -43,6 +43,22 @@ namespace {
 namespace osc = ::versor::osc;
 using Clock = std::chrono::steady_clock;
 
+// The browser surface's folder: asked for, else installed beside the executable (share/versor/web), else
+// the source tree's (a build that was not installed); empty when none is there.
+std::string web_folder(const std::string& asked) {
+  if (!asked.empty()) return asked;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "versor" / "web";
+    if (std::filesystem::exists(installed / "index.html", ec)) return installed.string();
+  }
+#ifdef VERSOR_WEB_DIR
+  if (std::filesystem::exists(std::filesystem::path(VERSOR_WEB_DIR) / "index.html", ec)) return VERSOR_WEB_DIR;
+#endif
+  return {};
+}
+
 std::atomic<bool> stop_flag{false};
 extern "C" void on_stop_signal(int) { stop_flag.store(true); }
 
@@ -268,6 +284,7 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
   std::unique_ptr<osc::QueryServer> query;
   const std::string stem = std::filesystem::path(o.patch).stem().string();
   const std::string& patch_name = session->scene().patch().name;
+  const std::string web = web_folder(o.web_root);  // the browser surface's files (docs/browser.md)
   try {
     query = std::make_unique<osc::QueryServer>(
         osc::QueryOptions{.bind = o.osc_bind,
@@ -275,7 +292,8 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
                           .allow = o.osc_allow,
                           .host = {.name = "versor: " + (patch_name.empty() ? stem : patch_name),
                                    .osc_ip = o.osc_bind,
-                                   .osc_port = server->port()}},
+                                   .osc_port = server->port()},
+                          .web_root = web},
         shared);
   } catch (const std::exception& e) {
     err << "versor run: " << e.what() << "\n";
@@ -373,7 +391,7 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
     out << "versor run: " << o.patch << " — OSC on udp+tcp " << o.osc_bind << ":" << server->port()
         << (o.osc_bind == "127.0.0.1" ? " (this machine only: --osc-bind 0.0.0.0 for others)" : "")
         << (o.osc_allow.empty() ? "" : ", allowed clients only") << "; OSCQuery on http+ws " << o.osc_bind << ":"
-        << query->port() << "; audio " << (device ? "on " + device->device().name : std::string("none (clocked)"))
+        << query->port() << (web.empty() ? "" : " (the browser surface at /web/)") << "; audio " << (device ? "on " + device->device().name : std::string("none (clocked)"))
         << ", " << rate << " Hz, blocks of " << block << ", " << engine.output_channels() << " channels"
         << (o.record.empty() ? "" : "; recording to " + o.record)
         << (adm_out ? "; ADM-OSC to " + o.adm_out : std::string())
