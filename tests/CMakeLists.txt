@@ -15,3 +15,8 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/web/CMakeLists.txt)
   add_subdirectory(web)
 endif()
+
+# `make deps`' table is shell: a quote out of place there stops `make test` before anything is built, so
+# its dry run (which reads every row, installs nothing) is a test of its own.
+add_test(NAME build.deps_dry_run COMMAND ${PROJECT_SOURCE_DIR}/tools/deps.sh --dry-run --without "${VERSOR_WITHOUT}")
+set_tests_properties(build.deps_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "make deps: (the [0-9]+ packages this build needs are installed|installing )")

@@ -45,7 +45,7 @@ libegl-dev              render                     offscreen rendering (EGL)
 libepoxy-dev            render                     GL and EGL entry points
 libglm-dev              render                     camera and projection matrices
 libpng-dev              render                     PNG frames
-libdeflate-dev          render                     the PNG frames' compression (faster than zlib's)
+libdeflate-dev          render                     the PNG frames'"'"' compression (faster than zlib'"'"'s)
 libfreetype-dev         render                     the text overlay'"'"'s glyphs
 fonts-dejavu-core       render                     the text overlay'"'"'s font (DejaVu Sans)
 libegl1                 tests:render               EGL at run time (offscreen tests)
