@@ -408,6 +408,24 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
         << std::flush;
   }
 
+  // the status line on a terminal, at most twice a second (DSP load, voices, clients, messages/s)
+  auto last = Clock::now();
+  std::uint64_t last_received = 0;
+  auto status_line = [&] {
+    if (!tty || Clock::now() - last < std::chrono::milliseconds(500)) return;
+    const double s = std::chrono::duration<double>(Clock::now() - last).count();
+    last = Clock::now();
+    const auto received = dispatcher.counters().received.load();
+    char line[256];
+    std::snprintf(line, sizeof line, "\r\033[K  DSP %4.1f%%  voices %d  clients %d  msgs/s %.0f  rejected %llu%s",
+                  100.0 * shared.average_load.load(), engine.active_voices(), shared.clients.load(),
+                  static_cast<double>(received - last_received) / s,
+                  static_cast<unsigned long long>(dispatcher.counters().rejected.load()),
+                  recording.path().empty() ? "" : "  ● rec");
+    last_received = received;
+    std::lock_guard lock(log_mutex);
+    err << line << std::flush;
+  };
 #ifdef VERSOR_HAVE_RENDER
   // windowed, the main thread is the render loop (GLFW's windows and events belong to it): every frame due
   // is stepped, then the picture drawn once; nothing here waits on the audio or the network
@@ -418,26 +436,12 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
       stepped = true;
     }
     if (stepped && !window->draw(session->scene())) stop_flag = true;  // closed by the user
+    status_line();
   }
 #endif
-  auto last = Clock::now();
-  std::uint64_t last_received = 0;
   while (!windowed && !stop_flag.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (tty && Clock::now() - last >= std::chrono::milliseconds(500)) {
-      const double s = std::chrono::duration<double>(Clock::now() - last).count();
-      last = Clock::now();
-      const auto received = dispatcher.counters().received.load();
-      char line[256];
-      std::snprintf(line, sizeof line, "\r\033[K  DSP %4.1f%%  voices %d  clients %d  msgs/s %.0f  rejected %llu%s",
-                    100.0 * shared.average_load.load(), engine.active_voices(), shared.clients.load(),
-                    static_cast<double>(received - last_received) / s,
-                    static_cast<unsigned long long>(dispatcher.counters().rejected.load()),
-                    recording.path().empty() ? "" : "  ● rec");
-      last_received = received;
-      std::lock_guard lock(log_mutex);
-      err << line << std::flush;
-    }
+    status_line();
   }
   if (tty) err << "\n";
   // stop in reverse: no more OSC (the device server told first; OSCQuery next: its clients' packets go
