@@ -65,13 +65,14 @@ TEST(Dispatch, StatusRepliesWithItsFieldsInOrder) {
   ASSERT_EQ(r.size(), 2u);
   ASSERT_EQ(r[1].address, "/status.reply");
   const auto& n = r[1].numbers;
-  ASSERT_EQ(n.size(), 12u);
+  ASSERT_EQ(n.size(), 13u);
   EXPECT_EQ(n[0], 2);      // voices
   EXPECT_EQ(n[1], 2);      // entities (the listener not counted)
   EXPECT_EQ(n[6], 48000);  // sample rate
   EXPECT_EQ(n[7], 2);      // messages received (this /status included)
   EXPECT_EQ(n[8], 1);      // rejected
   EXPECT_EQ(n[11], 1);     // the address space's version
+  EXPECT_EQ(n[12], 0);     // accepted, then refused as stale: none without a reload
 }
 
 TEST(Dispatch, SyncIsAnsweredOnceWhatCameBeforeIsApplied) {

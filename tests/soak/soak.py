@@ -211,6 +211,10 @@ print("soak: VmRSS %d KiB at the start, %d KiB after %.0f s (the baseline), at m
       % (rss[0][1], baseline, warmup, peak, rss[-1][1]))
 print("soak: VmRSS (KiB) every 30 s: " + " ".join("%d" % r for t, r in rss if int(t) % 30 < 5))
 check(code == 0, "SIGTERM: exit 0 (%r)" % code)
+# the stale ones are counted by the server (its /fail replies to us may be rate-limited: at most as many)
+check(len(final) >= 13 and final[12] >= stale,
+      "/status.reply counts the messages refused as stale (%s), at least the %d /fail replies that said so"
+      % (final[12] if len(final) >= 13 else "no field", stale))
 blocks = a.seconds * 48000 / 256
 allowed = int(allowed_fraction * blocks)
 check(final[4] <= allowed, "audio blocks past their deadline: %d of about %d (%.3f %%; allowed %d)"
