@@ -18,6 +18,12 @@ add_library(versor::geo ALIAS versor_geo)
 target_include_directories(versor_geo INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/geo/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(versor_geo INTERFACE versor_ga)
+# SLEEF (libsleef-dev): sin/cos and atan2 of the exponentials and logarithms (geo/detail/trig.hpp).
+find_library(VERSOR_SLEEF_LIBRARY sleef)
+if(NOT VERSOR_SLEEF_LIBRARY)
+  message(FATAL_ERROR "engine/geo needs SLEEF's libsleef (Debian: libsleef-dev; make deps installs it)")
+endif()
+target_link_libraries(versor_geo INTERFACE sleef)
 versor_install(versor_geo geo HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/geo/include)
 
 # versor::engine: the public face, <versor/cga.hpp>.

@@ -14,6 +14,7 @@ g++                     build                      the C++20 compiler
 cmake                   build                      the build (3.25 or later)
 ninja-build             build                      the generator the Makefile prefers
 pkg-config              build                      finds the audio libraries (and their flags) for CMake
+libsleef-dev            build                      sin/cos and atan2 of the garden'"'"'s exp and log (engine/geo)
 libcli11-dev            app                        the versor executable'"'"'s command line
 libtomlplusplus-dev     audio,scene                speaker layouts and patch files (TOML; errors carry line and column)
 libsndfile1-dev         audio                      sound files: WAV/AIFF/FLAC read and write

@@ -25,6 +25,7 @@
 
 #include "versor/ga/ga.hpp"
 #include "versor/geo/detail/series.hpp"
+#include "versor/geo/detail/trig.hpp"
 
 namespace versor::geo::Gen {
 
@@ -37,8 +38,9 @@ namespace cb = ::versor::ga::cga_blades;
 template <class T>
 [[nodiscard]] Rot<T> rot(const Biv<T>& b) noexcept {
   const T theta = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-  const T s = detail::sinc(theta);
-  return Rot<T>(std::cos(theta), s * b[0], s * b[1], s * b[2]);
+  const auto sc = detail::sin_cos(theta);
+  const T s = std::abs(theta) < detail::sinc_series_bound<T> ? T(1) - theta * theta / T(6) : sc.sin / theta;
+  return Rot<T>(sc.cos, s * b[0], s * b[1], s * b[2]);
 }
 
 // The unit bivector dual to a vector: a I₃ = a3 e12 − a2 e13 + a1 e23.
@@ -62,7 +64,7 @@ template <class T>
 template <class T>
 [[nodiscard]] Biv<T> log(const Rot<T>& r) noexcept {
   const T sn = std::sqrt(r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-  const T theta = std::atan2(sn, r[0]);
+  const T theta = detail::atan2(sn, r[0]);
   if (sn == T(0)) return r[0] >= T(0) ? Biv<T>(0, 0, 0) : Biv<T>(std::numbers::pi_v<T>, 0, 0);
   const T k = theta / sn;
   return Biv<T>(k * r[1], k * r[2], k * r[3]);
@@ -104,10 +106,11 @@ template <class T>
   const T n0 = l[3], n1 = l[4], n2 = l[5];
   const T theta2 = a0 * a0 + a1 * a1 + a2 * a2;
   const T theta = std::sqrt(theta2);
-  const T c = std::cos(theta), s = detail::sinc(theta);
-  const T p = n0 * a0 + n1 * a1 + n2 * a2;                // n·a
-  const T k = detail::cos_minus_sinc_over_sq(theta) * p;  // (cos θ − sin θ/θ) p / θ²
-  return Mot<T>(c, s * l[0], s * l[1], s * l[2], s * n0 + k * a0, s * n1 + k * a1, s * n2 + k * a2, s * p);
+  const auto sc = detail::sin_cos(theta);                                // one call for both
+  const auto [s, q] = detail::sinc_pair(theta, theta2, sc.sin, sc.cos);  // sin θ/θ, (cos θ − sin θ/θ)/θ²
+  const T p = n0 * a0 + n1 * a1 + n2 * a2;                               // n·a
+  const T k = q * p;
+  return Mot<T>(sc.cos, s * l[0], s * l[1], s * l[2], s * n0 + k * a0, s * n1 + k * a1, s * n2 + k * a2, s * p);
 }
 
 // log(M): the dual line L with exp(L) = M, |B| < π (M normalised: M M̃ = 1). For a motor whose rotor part
@@ -120,16 +123,22 @@ template <class T>
     sc = -sc, t0 = -t0, t1 = -t1, t2 = -t2, q = -q;
   }
   // θ from the rotor part; cos θ = sc and sin θ = sn are already known, so no further trigonometry
-  const T theta = std::atan2(sn, sc);
+  const T theta = detail::atan2(sn, sc);
   const T norm = std::sqrt(sc * sc + sn * sn);  // 1 for a normalised motor; keeps sc, sn consistent
-  const T c = sc / norm, sn_unit = sn / norm;
-  const T inv_s = detail::inverse_sinc(theta, sn_unit);  // θ / sin θ
-  const T B12 = inv_s * b12 / norm, B13 = inv_s * b13 / norm, B23 = inv_s * b23 / norm;
+  const T theta2 = theta * theta;
+  T f, k0;  // f = (θ/sin θ)/norm = θ/sn; k0 = (cos θ − sin θ/θ)/θ² with cos θ = sc/norm, sin θ = sn/norm
+  if (theta < detail::cos_minus_sinc_series_bound<T>) {  // one branch for both series
+    f = detail::inverse_sinc_series(theta2) / norm;
+    k0 = detail::cos_minus_sinc_over_sq_series(theta2);
+  } else {
+    f = theta / sn;
+    k0 = (sc * theta - sn) / (norm * theta2 * theta);
+  }
+  const T B12 = f * b12, B13 = f * b13, B23 = f * b23;
   const T a0 = B23, a1 = -B13, a2 = B12;
-  const T p = q * inv_s / norm;                                       // n·a
-  const T k = detail::cos_minus_sinc_over_sq(theta, c, sn_unit) * p;  // (cos θ − sin θ/θ) p / θ²
-  t0 /= norm, t1 /= norm, t2 /= norm;
-  return Dll<T>(B12, B13, B23, inv_s * (t0 - k * a0), inv_s * (t1 - k * a1), inv_s * (t2 - k * a2));
+  const T p = f * q;                // n·a
+  const T k = k0 * p * (f * norm);  // (cos θ − sin θ/θ) p / θ² · θ/sin θ
+  return Dll<T>(B12, B13, B23, f * t0 - k * a0, f * t1 - k * a1, f * t2 - k * a2);
 }
 
 // --- dilators -----------------------------------------------------------------------------------------

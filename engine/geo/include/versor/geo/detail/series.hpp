@@ -10,6 +10,12 @@
 // Each bound keeps the series' first omitted term under the double's rounding (x⁴/120 at 1e-4 is
 // 8e-19; x²/6 at 1e-8 is 2e-17; x⁶/45360 at 1e-2 is 2e-17); above it the direct formula is used. The
 // overloads taking sin x and cos x are for callers that know them already (Gen::log of a motor).
+//
+// Gen::mot and Gen::log of a motor need two of these at once, so they take one branch at the wider
+// bound 1e-2 with longer series there (first omitted terms at 1e-2: x⁸/362880 = 3e-22, 127x⁸/604800 =
+// 2e-20):
+//     sinc(x)         ≈ 1 − x²/6 + x⁴/120 − x⁶/5040
+//     inverse_sinc(x) ≈ 1 + x²/6 + 7x⁴/360 + 31x⁶/15120
 #pragma once
 
 #include <cmath>
@@ -55,6 +61,30 @@ template <class T>
   const T x2 = x * x;
   return std::abs(x) < cos_minus_sinc_series_bound<T> ? T(-1) / T(3) + x2 / T(30) - x2 * x2 / T(840)
                                                       : (std::cos(x) - std::sin(x) / x) / x2;
+}
+
+// The series of x/sin x at the wider bound (for callers that branch there themselves); x2 = x².
+template <class T>
+[[nodiscard]] T inverse_sinc_series(T x2) noexcept {
+  return T(1) + x2 * (T(1) / T(6) + x2 * (T(7) / T(360) + x2 * (T(31) / T(15120))));
+}
+// (cos x − sin x/x)/x² by its series; x2 = x².
+template <class T>
+[[nodiscard]] T cos_minus_sinc_over_sq_series(T x2) noexcept {
+  return T(-1) / T(3) + x2 / T(30) - x2 * x2 / T(840);
+}
+
+// {sin x/x, (cos x − sin x/x)/x²} for x ≥ 0 with x2 = x², s = sin x, c = cos x: one branch.
+template <class T>
+struct SincPair {
+  T sinc, cos_minus_sinc_over_sq;
+};
+template <class T>
+[[nodiscard]] SincPair<T> sinc_pair(T x, T x2, T s, T c) noexcept {
+  if (x < cos_minus_sinc_series_bound<T>)
+    return {T(1) + x2 * (T(-1) / T(6) + x2 * (T(1) / T(120) - x2 / T(5040))), cos_minus_sinc_over_sq_series(x2)};
+  const T sinc = s / x;
+  return {sinc, (c - sinc) / x2};
 }
 
 }  // namespace versor::geo::detail
