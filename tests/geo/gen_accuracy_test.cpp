@@ -4,7 +4,8 @@
 // of that part's size. The kernels are within 3.5 ulp (SLEEF's sin/cos/atan2, double) or 1 ulp (the C
 // library's float functions); the formulas add a few roundings, and the moment part of the log is a
 // difference of terms θ/sin θ times larger than itself, so there its ulp are counted per θ/sin θ
-// (which is 3e7 at π − 1e-7). Measured worst: 2.4 and 11 ulp (exp, double), 1.7 and 2.0 (log); bound 16.
+// (which is 3e7 at π − 1e-7). Bounds: 6 ulp for the rotor (bivector) part, 16 for the moment part;
+// measured worst: 2.4 and 11 ulp (exp, double), 1.7 and 2.0 (log, double).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,21 +108,21 @@ std::vector<Dll<T>> lines(double max_angle) {
 }
 
 template <class T>
-void check_exp(double bound) {
+void check_exp(double rotor_bound, double moment_bound) {
   double worst_r = 0, worst_t = 0;
   for (const auto& l : lines<T>(1e9)) {
     const Mot<T> m = Gen::mot(l);
     const auto want = exp_truth(l);
     const double er = ulps<T>(m, want, 0, 4), et = ulps<T>(m, want, 4, 8);
     worst_r = std::max(worst_r, er), worst_t = std::max(worst_t, et);
-    ASSERT_LE(er, bound) << "rotor part of exp " << l;
-    ASSERT_LE(et, bound) << "moment part of exp " << l;
+    ASSERT_LE(er, rotor_bound) << "rotor part of exp " << l;
+    ASSERT_LE(et, moment_bound) << "moment part of exp " << l;
   }
   ::testing::Test::RecordProperty("worst_rotor_ulp", std::to_string(worst_r));
   ::testing::Test::RecordProperty("worst_moment_ulp", std::to_string(worst_t));
 }
 template <class T>
-void check_log(double bound) {
+void check_log(double bivector_bound, double moment_bound) {
   double worst_b = 0, worst_n = 0;
   for (const auto& l : lines<T>(std::numbers::pi)) {
     const Mot<T> m = Gen::mot(l);
@@ -133,17 +134,17 @@ void check_log(double bound) {
     const double amp = double(1 / sinc_ld(std::atan2(std::sqrt(b2), LD(m[0]))));
     const double eb = ulps<T>(got, want, 0, 3), en = ulps<T>(got, want, 3, 6) / amp;
     worst_b = std::max(worst_b, eb), worst_n = std::max(worst_n, en);
-    ASSERT_LE(eb, bound) << "bivector part of log " << m;
-    ASSERT_LE(en, bound) << "moment part of log (ulp / (θ/sin θ)) " << m;
+    ASSERT_LE(eb, bivector_bound) << "bivector part of log " << m;
+    ASSERT_LE(en, moment_bound) << "moment part of log (ulp / (θ/sin θ)) " << m;
   }
   ::testing::Test::RecordProperty("worst_bivector_ulp", std::to_string(worst_b));
   ::testing::Test::RecordProperty("worst_moment_ulp", std::to_string(worst_n));
 }
 
-TEST(GenAccuracy, MotorExponentialDoubleWithinSixteenUlp) { check_exp<double>(16); }
-TEST(GenAccuracy, MotorExponentialFloatWithinSixteenUlp) { check_exp<float>(16); }
-TEST(GenAccuracy, MotorLogarithmDoubleWithinSixteenUlp) { check_log<double>(16); }
-TEST(GenAccuracy, MotorLogarithmFloatWithinSixteenUlp) { check_log<float>(16); }
+TEST(GenAccuracy, MotorExponentialDoubleWithinAFewUlp) { check_exp<double>(6, 16); }
+TEST(GenAccuracy, MotorExponentialFloatWithinAFewUlp) { check_exp<float>(6, 16); }
+TEST(GenAccuracy, MotorLogarithmDoubleWithinAFewUlp) { check_log<double>(6, 16); }
+TEST(GenAccuracy, MotorLogarithmFloatWithinAFewUlp) { check_log<float>(6, 16); }
 
 // The truth itself: at θ = 0.3 the long series and the direct long double formulas agree to 1e-18.
 TEST(GenAccuracy, TheLongDoubleTruthAgreesWithItself) {
