@@ -1,4 +1,4 @@
-// Benchmarks of the garden: the motor exponential and logarithm, double and float (targets, issue 14:
+// Benchmarks of the garden: the motor exponential and logarithm, double and float (the targets:
 // Gen::mot ≤ 15 ns, Gen::log ≤ 22 ns, or 1.2× the floor of their transcendental calls), over random
 // inputs cycled from arrays, with those floors measured in the same run: one sincos and one atan2, of
 // the C library and of SLEEF (the kernels Gen uses for double, versor/geo/detail/trig.hpp).

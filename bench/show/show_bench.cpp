@@ -1,6 +1,6 @@
 // `versor render` of the default piece timed as a process (wall clock, medians of repetitions): what a
 // user waits for. 10 s of the piece: sound only; sound and 1280×720 frames at 30 fps; and with the
-// video (ffmpeg's H.264 + AAC, single-threaded). The budgets: ≤ 2 s sound only, ≤ 60 s with frames.
+// video (ffmpeg's H.264 + AAC, single-threaded). The budgets (docs/show.md, Speed): ≤ 2 s sound only, ≤ 60 s with frames.
 //   show_bench --summary
 #include <fcntl.h>
 #include <spawn.h>
