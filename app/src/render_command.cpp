@@ -17,6 +17,7 @@
 #include "default_piece.hpp"
 #include "patch_commands.hpp"
 #include "render_progress.hpp"
+#include "size_option.hpp"
 #ifdef VERSOR_HAVE_OSC
 #include <versor/osc/score.hpp>
 #endif
@@ -50,20 +51,6 @@ struct StopOnSignal {
   StopOnSignal(const StopOnSignal&) = delete;
   StopOnSignal& operator=(const StopOnSignal&) = delete;
 };
-
-// "1280x720" into its two numbers; false when it is not of that form.
-bool parse_size(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  if (x == std::string::npos || x == 0 || x + 1 == s.size()) return false;
-  try {
-    std::size_t a = 0, b = 0;
-    w = std::stoi(s.substr(0, x), &a);
-    h = std::stoi(s.substr(x + 1), &b);
-    return a == x && b == s.size() - x - 1;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 std::optional<scene::SpatialiserName> spatialiser(const std::string& s) {
   if (s == "stereo") return scene::SpatialiserName::stereo;

@@ -35,6 +35,7 @@
 #endif
 #ifdef VERSOR_HAVE_RENDER
 #include "live_window.hpp"
+#include "size_option.hpp"
 #endif
 
 namespace versor::app {
@@ -192,7 +193,7 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
   }
 #else
   LiveWindowOptions window_options{.monitor = o.monitor, .vsync = !o.no_vsync};
-  if (windowed && std::sscanf(o.window_size.c_str(), "%dx%d", &window_options.width, &window_options.height) != 2) {
+  if (windowed && !parse_size(o.window_size, window_options.width, window_options.height)) {
     err << "versor run: --window-size is WxH (e.g. 1280x720), not '" << o.window_size << "'\n";
     return 2;
   }

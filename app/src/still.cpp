@@ -8,25 +8,9 @@
 #include <versor/scene/patch.hpp>
 
 #include "default_piece.hpp"
+#include "size_option.hpp"
 
 namespace versor::app {
-namespace {
-
-// "1280x720" into its two numbers; false when it is not of that form.
-bool parse_size(const std::string& s, int& w, int& h) {
-  const auto x = s.find('x');
-  if (x == std::string::npos || x == 0 || x + 1 == s.size()) return false;
-  try {
-    std::size_t a = 0, b = 0;
-    w = std::stoi(s.substr(0, x), &a);
-    h = std::stoi(s.substr(x + 1), &b);
-    return a == x && b == s.size() - x - 1;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-}  // namespace
 
 int run_still(const StillOptions& options, std::ostream& out, std::ostream& err) {
   render::StillOptions o;

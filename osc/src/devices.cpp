@@ -240,24 +240,7 @@ std::vector<std::string> hub_listing(const AddressSpace& space, std::string_view
     w.s(n.address).s(joined_signatures(n)).s(access_name(n.access)).s(n.unit);
     w.i(static_cast<std::int32_t>(n.ranges.size()));
     for (const auto& [lo, hi] : n.ranges) w.f(static_cast<float>(lo)).f(static_cast<float>(hi));
-    if (scene && !n.value_types.empty()) {
-      const Value v = space.read(n, *scene);
-      std::size_t k = 0;
-      for (char t : n.value_types) {
-        if (t == 's') {
-          w.s(v.text);
-          continue;
-        }
-        const double x = k < v.numbers.size() ? v.numbers[k] : 0.0;
-        ++k;
-        if (t == 'i')
-          w.i(static_cast<std::int32_t>(x));
-        else if (t == 'T')
-          w.t(x != 0);
-        else
-          w.f(static_cast<float>(x));
-      }
-    }
+    if (scene && !n.value_types.empty()) append_value(w, n, space.read(n, *scene));
     messages.push_back(w.bytes());
   }
   std::vector<std::string> out, part;

@@ -156,21 +156,7 @@ void put(Json& j, std::string_view name, const Node& n, const Value* v) {
 
 std::string value_message(const Node& n, const Value& v) {
   Writer w(n.address);
-  std::size_t k = 0;
-  for (char t : n.value_types) {
-    if (t == 's') {
-      w.s(v.text);
-      continue;
-    }
-    const double x = k < v.numbers.size() ? v.numbers[k] : 0.0;
-    ++k;
-    if (t == 'i')
-      w.i(static_cast<std::int32_t>(std::llround(x)));
-    else if (t == 'T')
-      w.t(x != 0);
-    else
-      w.f(static_cast<float>(x));
-  }
+  append_value(w, n, v);
   return w.bytes();
 }
 

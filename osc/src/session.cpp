@@ -316,21 +316,7 @@ void Session::apply(Command& c) {
       const Value value = space_->read(n, s);
       Writer w("/get.reply");
       w.s(n.address);
-      std::size_t k = 0;
-      for (char t : n.value_types) {
-        if (t == 's') {
-          w.s(value.text);
-          continue;
-        }
-        const double x = k < value.numbers.size() ? value.numbers[k] : 0.0;
-        ++k;
-        if (t == 'i')
-          w.i(static_cast<std::int32_t>(x));
-        else if (t == 'T')
-          w.t(x != 0);
-        else
-          w.f(static_cast<float>(x));
-      }
+      append_value(w, n, value);
       if (c.peer >= 0) outbox_.push({c.peer, w.bytes(), false});
       return;
     }

@@ -12,6 +12,7 @@
 
 #include "versor/osc/adm.hpp"
 #include "versor/osc/devices.hpp"
+#include "versor/osc/packet.hpp"
 
 namespace versor::osc {
 namespace {
@@ -358,6 +359,24 @@ std::string markdown(const AddressSpace& space, const vs::Scene& scene) {
            " | " + n.description + " |\n";
   }
   return out;
+}
+
+void append_value(Writer& w, const Node& n, const Value& v) {
+  std::size_t k = 0;
+  for (char t : n.value_types) {
+    if (t == 's') {
+      w.s(v.text);
+      continue;
+    }
+    const double x = k < v.numbers.size() ? v.numbers[k] : 0.0;
+    ++k;
+    if (t == 'i')
+      w.i(static_cast<std::int32_t>(std::llround(x)));
+    else if (t == 'T')
+      w.t(x != 0);
+    else
+      w.f(static_cast<float>(x));
+  }
 }
 
 }  // namespace versor::osc

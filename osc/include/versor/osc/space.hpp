@@ -94,6 +94,11 @@ struct Value {
   std::string text;
 };
 
+class Writer;
+// Appends the value to an OSC message by the node's value types: a string for 's', an integer (rounded)
+// for 'i', a boolean for 'T', a float otherwise; a missing number is 0. (/get.reply, LISTEN, the hub's listing.)
+void append_value(Writer& w, const Node& n, const Value& v);
+
 class AddressSpace {
  public:
   AddressSpace() = default;
