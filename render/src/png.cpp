@@ -138,6 +138,17 @@ struct PngWriter::Impl {
   long long written = 0;
   std::vector<std::thread> threads;
 
+  // Waits (lock held) until the queue has room, then gives a spare buffer, or an empty one.
+  Image wait_for_room(std::unique_lock<std::mutex>& lock) {
+    changed.wait(lock, [&] { return static_cast<int>(queue.size()) + busy < depth; });
+    Image buffer;
+    if (!spare.empty()) {
+      buffer = std::move(spare.back());
+      spare.pop_back();
+    }
+    return buffer;
+  }
+
   void run() {
     std::unique_lock lock(mutex);
     for (;;) {
@@ -183,12 +194,7 @@ PngWriter::~PngWriter() {
 void PngWriter::push(const std::filesystem::path& file, const Image& picture) {
   Impl& s = *impl_;
   std::unique_lock lock(s.mutex);
-  s.changed.wait(lock, [&] { return static_cast<int>(s.queue.size()) + s.busy < s.depth; });
-  Image buffer;
-  if (!s.spare.empty()) {
-    buffer = std::move(s.spare.back());
-    s.spare.pop_back();
-  }
+  Image buffer = s.wait_for_room(lock);
   lock.unlock();
   buffer.width = picture.width;
   buffer.height = picture.height;
@@ -201,12 +207,7 @@ void PngWriter::push(const std::filesystem::path& file, const Image& picture) {
 void PngWriter::exchange(const std::filesystem::path& file, Image& picture) {
   Impl& s = *impl_;
   std::unique_lock lock(s.mutex);
-  s.changed.wait(lock, [&] { return static_cast<int>(s.queue.size()) + s.busy < s.depth; });
-  Image buffer;
-  if (!s.spare.empty()) {
-    buffer = std::move(s.spare.back());
-    s.spare.pop_back();
-  }
+  Image buffer = s.wait_for_room(lock);
   s.queue.push_back({file, std::move(picture)});
   picture = std::move(buffer);
   s.changed.notify_all();
