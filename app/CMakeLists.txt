@@ -39,7 +39,7 @@ if(TARGET versor::render AND TARGET versor::scene)
 endif()
 
 if(TARGET versor::osc)
-  target_sources(versor PRIVATE src/run.cpp)
+  target_sources(versor PRIVATE src/run.cpp src/clocked_audio.cpp)
   target_link_libraries(versor PRIVATE versor::osc)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_OSC=1)
   # `versor run`'s MIDI input (docs/midi.md), when midi/ is built

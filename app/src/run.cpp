@@ -2,10 +2,9 @@
 // device's callback, or the clocked thread here) — started, watched, and stopped in reverse order.
 #include "run.hpp"
 
+#include "clocked_audio.hpp"
 #include "default_piece.hpp"
 
-#include <pthread.h>
-#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,7 +19,6 @@
 #include <thread>
 #include <versor/audio/device.hpp>
 #include <versor/audio/recorder.hpp>
-#include <versor/audio/rt_guard.hpp>
 #include <versor/osc/adm.hpp>
 #include <versor/osc/devices.hpp>
 #include <versor/osc/dispatcher.hpp>
@@ -124,60 +122,6 @@ class Recording {
   audio::RecordingTap own_;
   audio::RecordingTap* tap_ = &own_;
   std::uint64_t lost_ = 0;
-};
-
-// With --audio none: Engine::process every block period (sleep_until), as a sound card would call it.
-class ClockedAudio {
- public:
-  ClockedAudio(audio::Engine& engine, Recording& rec, osc::Shared& shared)
-      : engine_(engine), rec_(rec), shared_(shared) {
-    const int n = engine.output_channels(), b = engine.config().block_size;
-    storage_.assign(static_cast<std::size_t>(n * b), 0.0f);
-    for (int c = 0; c < n; ++c) out_.push_back(storage_.data() + static_cast<std::size_t>(c * b));
-  }
-  ~ClockedAudio() { stop(); }
-  void start() {
-    running_ = true;
-    thread_ = std::thread([this] { loop(); });
-  }
-  void stop() {
-    running_ = false;
-    if (thread_.joinable()) thread_.join();
-  }
-  [[nodiscard]] bool realtime() const noexcept { return realtime_.load(); }
-
- private:
-  void loop() {
-    // real-time priority where the system grants it (as JACK's and PortAudio's callbacks have): a busy
-    // machine then delays the OSC and render threads, not the audio
-    sched_param sp{};
-    sp.sched_priority = std::max(1, sched_get_priority_max(SCHED_FIFO) - 10);
-    realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
-    const int b = engine_.config().block_size;
-    const auto period = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(b / static_cast<double>(engine_.config().sample_rate)));
-    auto deadline = Clock::now() + period;
-    while (running_.load(std::memory_order_relaxed)) {
-      {
-        audio::rt::AudioCallbackScope scope;
-        engine_.process(out_.data(), b);
-        rec_.push(out_.data(), b);
-      }
-      const auto now = Clock::now();
-      if (now > deadline) shared_.deadline_misses.fetch_add(1, std::memory_order_relaxed);
-      if (now > deadline + 10 * period) deadline = now;  // far behind (a stopped process): start again from now
-      std::this_thread::sleep_until(deadline);
-      deadline += period;
-    }
-  }
-  audio::Engine& engine_;
-  Recording& rec_;
-  osc::Shared& shared_;
-  std::atomic<bool> realtime_{false};
-  std::vector<float> storage_;
-  std::vector<float*> out_;
-  std::atomic<bool> running_{false};
-  std::thread thread_;
 };
 
 }  // namespace
@@ -319,7 +263,8 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
     }
     recording.use(device->tap());
   } else {
-    clocked = std::make_unique<ClockedAudio>(engine, recording, shared);
+    clocked = std::make_unique<ClockedAudio>(
+        engine, [&recording](const float* const* out, int n) { recording.push(out, n); }, shared);
   }
   if (!o.record.empty()) {
     if (const std::string r = recording.start(""); !r.empty()) {
@@ -462,8 +407,15 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
   if (device) device->stop();
   out << "versor run: stopped — " << dispatcher.counters().received.load() << " messages received, "
       << dispatcher.counters().rejected.load() << " rejected, " << dispatcher.counters().late.load() << " late, "
-      << shared.deadline_misses.load() << " deadline misses" << (recording.lost() ? ", recording lost frames" : "")
-      << "\n";
+      << shared.deadline_misses.load() << " deadline misses" << (recording.lost() ? ", recording lost frames" : "");
+  if (clocked) {
+    char timing[160];
+    std::snprintf(timing, sizeof timing, " (%llu overruns; the longest block %.0f µs of %.0f, the latest wake-up %.0f µs)",
+                  static_cast<unsigned long long>(shared.overruns.load()), clocked->longest_work_us(),
+                  1e6 * block / rate, clocked->latest_wake_us());
+    out << timing;
+  }
+  out << "\n";
 #ifdef VERSOR_HAVE_RENDER
   if (window) out << "versor run: " << window->summary() << "\n";
 #endif

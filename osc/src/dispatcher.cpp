@@ -447,7 +447,8 @@ void Dispatcher::status_reply(Peer to) {
   w.h(static_cast<std::int64_t>(counters_.received.load())).h(static_cast<std::int64_t>(counters_.rejected.load()));
   w.h(static_cast<std::int64_t>(counters_.late.load()));
   w.i(shared_.clients.load()).i(static_cast<std::int32_t>(space_->version()));
-  w.h(static_cast<std::int64_t>(shared_.stale.load()));  // appended last: older clients keep their fields
+  w.h(static_cast<std::int64_t>(shared_.stale.load()));  // appended: older clients keep their fields
+  w.h(static_cast<std::int64_t>(shared_.overruns.load()));
   outbox_.push({to, w.bytes(), false});
 }
 

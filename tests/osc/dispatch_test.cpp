@@ -65,7 +65,7 @@ TEST(Dispatch, StatusRepliesWithItsFieldsInOrder) {
   ASSERT_EQ(r.size(), 2u);
   ASSERT_EQ(r[1].address, "/status.reply");
   const auto& n = r[1].numbers;
-  ASSERT_EQ(n.size(), 13u);
+  ASSERT_EQ(n.size(), 14u);
   EXPECT_EQ(n[0], 2);      // voices
   EXPECT_EQ(n[1], 2);      // entities (the listener not counted)
   EXPECT_EQ(n[6], 48000);  // sample rate
@@ -73,6 +73,7 @@ TEST(Dispatch, StatusRepliesWithItsFieldsInOrder) {
   EXPECT_EQ(n[8], 1);      // rejected
   EXPECT_EQ(n[11], 1);     // the address space's version
   EXPECT_EQ(n[12], 0);     // accepted, then refused as stale: none without a reload
+  EXPECT_EQ(n[13], 0);     // overruns: no audio clock here
 }
 
 TEST(Dispatch, SyncIsAnsweredOnceWhatCameBeforeIsApplied) {

@@ -22,7 +22,7 @@ try:
         c = Client(server.port)
         c.send("/status")
         s = c.wait_for("/status.reply")
-        check(len(s) == 13, "/status.reply has its 13 fields")
+        check(len(s) == 14, "/status.reply has its 14 fields")
         check(s[0] == 2 and s[1] == 2, "2 voices and 2 entities (%r)" % s[:2])
         check(s[6] == 48000.0, "sample rate 48000")
         # the state stream, to oscdump's port

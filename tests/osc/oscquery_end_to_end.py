@@ -253,7 +253,7 @@ async def websocket_part(server):
         check(get_json(q, "/voice/tone/gain_db?VALUE") == {"VALUE": [-20.0]}, "a WebSocket packet: gain_db -20")
         await ws.send(osc("/status"))
         s = await recv_osc(ws, "/status.reply")
-        check(len(s) == 13 and s[0] == 2, "/status.reply as a binary frame (%r)" % s[:2])
+        check(len(s) == 14 and s[0] == 2, "/status.reply as a binary frame (%r)" % s[:2])
         await ws.send(b"\x01\x02\x03")
         f = await recv_osc(ws, "/fail")
         check(f[1].startswith("malformed"), "a malformed packet: /fail malformed (%r)" % f)

@@ -86,6 +86,9 @@ try:
             print("FAILED: the server did not start: " + banner + proc.stderr.read())
             sys.exit(1)
         print("soak: " + banner.strip(), flush=True)
+        # the witness beside it: a bare sleeper at the audio clock's period and priority (wake_probe.py)
+        probe = subprocess.Popen([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "wake_probe.py"),
+                                  str(a.seconds)], stdout=subprocess.PIPE, text=True)
         query_port = int(re.search(r"OSCQuery on http\+ws [0-9.]+:([0-9]+)", banner).group(1))
 
         # the stream's targets: writable one-number nodes of the voices and the colours, with their ranges
@@ -187,6 +190,11 @@ try:
         else:
             code = proc.returncode
         out, err = proc.communicate()
+        try:
+            probe_out = probe.communicate(timeout=30)[0]
+        except subprocess.TimeoutExpired:
+            probe.kill()
+            probe_out = probe.communicate()[0]
 finally:
     if jack_pid is not None:
         jack_pid.send_signal(signal.SIGTERM)
@@ -220,6 +228,18 @@ allowed = int(allowed_fraction * blocks)
 check(final[4] <= allowed, "audio blocks past their deadline: %d of about %d (%.3f %%; allowed %d)"
       % (final[4], blocks, 100.0 * final[4] / blocks, allowed))
 check(final[5] <= allowed, "xruns reported by the device: %d (allowed %d)" % (final[5], allowed))
+# The misses put down to their cause (docs/osc.md, Soak): an overrun is the audio work itself taking longer
+# than a period — never allowed; the others are the thread woken too late, which the machine decides.
+try:
+    witness = json.loads(probe_out)
+    print("soak: a bare sleeper beside it (wake_probe.py, the same period%s) woke more than a period late %d times "
+          "of %d (the latest %.1f ms late)" % (" and priority" if witness["realtime"] else "", witness["late_by_more_than_a_period"],
+                                                witness["wakes"], witness["latest_ms"]))
+except (ValueError, KeyError):
+    print("soak: the wake probe said nothing: %r" % probe_out)
+if a.audio == "none":
+    check(len(final) >= 14 and final[13] == 0, "no overrun: no block's work took longer than its period (%s of %d misses)"
+          % (final[13] if len(final) >= 14 else "no field", final[4]))
 if jack_log is not None:
     jack_log.seek(0)
     xrun_lines = jack_log.read().count("XRun")
@@ -233,6 +253,7 @@ print("soak: %d accepted messages came in the middle of a reload and were refuse
 check(final[11] - version0 == reloads, "every reload a new address space (version %d -> %d, %d reloads)"
       % (version0, final[11], reloads))
 stopped = re.search(r"stopped — (\d+) messages received, (\d+) rejected", out)
+print("soak: the server's last line: " + (out.strip().splitlines() or [""])[-1])
 check(stopped is not None and int(stopped.group(1)) == total,
       "the server's last line counts them too: %s" % (stopped.group(0) if stopped else out.strip()[-200:]))
 shutil.rmtree(work, ignore_errors=True)
