@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
                   "hand-shake with the device server at HOST[:PORT] (12000) and take its navigation (docs/osc.md)");
   run->add_option("--web-root", run_options.web_root,
                   "the browser surface's folder, served at /web/ (default: the installed web/, docs/browser.md)");
+  run->add_option("--web-origin", run_options.web_origins,
+                  "a page served elsewhere (scheme://host[:port], or *) that may open the WebSocket (docs/browser.md)")
+      ->delimiter(',');
   run->add_option("--name", run_options.name, "the name this app gives device servers and hub clients (versor)");
   run->add_option("--midi-port", run_options.midi_ports, "open this MIDI input: a name (a part of one) or an index")
       ->delimiter(',');

@@ -238,7 +238,8 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
                           .host = {.name = "versor: " + (patch_name.empty() ? stem : patch_name),
                                    .osc_ip = o.osc_bind,
                                    .osc_port = server->port()},
-                          .web_root = web},
+                          .web_root = web,
+                          .origins = o.web_origins},
         shared);
   } catch (const std::exception& e) {
     err << "versor run: " << e.what() << "\n";

@@ -35,6 +35,7 @@ struct RunOptions {
   bool quiet = false;                // no status line even on a terminal
   bool print_space = false;          // print the address space (Markdown) and exit
   bool print_device_config = false;  // print the io description (JSON, osc/devices.hpp) and exit
+  std::vector<std::string> web_origins;  // pages served elsewhere that may open the WebSocket
   std::string web_root;              // the browser surface's folder (docs/browser.md); empty: the installed one
   std::string adm_out;               // HOST:PORT: the ADM-OSC objects sent there every frame
   std::string device_server;         // HOST[:PORT]: hand-shake with a device server

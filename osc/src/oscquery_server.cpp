@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "versor/osc/origin.hpp"
 #include "versor/osc/page.hpp"
 #include "versor/osc/server.hpp"
 #include "versor/osc/web_files.hpp"
@@ -202,7 +203,17 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
     }
     request = parser->release();
     m.counters.requests.fetch_add(1, std::memory_order_relaxed);
-    if (websocket::is_upgrade(request)) return upgrade();
+    if (websocket::is_upgrade(request)) {
+      const beast::string_view origin = request[http::field::origin], host = request[http::field::host];
+      if (!origin_allowed({origin.data(), origin.size()}, {host.data(), host.size()}, m.options.origins)) {
+        m.counters.bad_origins.fetch_add(1, std::memory_order_relaxed);
+        return error(http::status::forbidden,
+                     "a WebSocket from the page at " + std::string(origin) + ", not one of this server's (" +
+                         std::string(host) + "): `versor run --web-origin " + std::string(origin) + "` allows it",
+                     true);
+      }
+      return upgrade();
+    }
     if (request.method() != http::verb::get) {
       m.counters.bad_methods.fetch_add(1, std::memory_order_relaxed);
       return error(http::status::method_not_allowed,

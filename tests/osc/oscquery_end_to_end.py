@@ -229,6 +229,32 @@ async def websocket_notify(server):
     check(curl(q, "/?HOST_INFO")[0] == 200, "served after a subscribed WebSocket client left")
 
 
+async def websocket_origin(server):
+    # a browser's page from another site is refused (403, with why); this server's own page and a client
+    # that sends no Origin are not (osc/origin.hpp)
+    q = server.query_port
+    try:
+        async with websockets.connect("ws://127.0.0.1:%d/" % q, origin="https://evil.example"):
+            check(False, "a page from another site opened the WebSocket")
+    except websockets.exceptions.InvalidHandshake as e:
+        check("403" in str(e), "a page from another site: refused with 403 (%s)" % e)
+    raw = socket.create_connection(("127.0.0.1", q))
+    raw.sendall(b"GET / HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nOrigin: https://evil.example\r\nUpgrade: websocket\r\n"
+                b"Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n" % q)
+    answer = b""
+    while b"}" not in answer:
+        chunk = raw.recv(4096)
+        if not chunk:
+            break
+        answer += chunk
+    raw.close()
+    check(answer.startswith(b"HTTP/1.1 403") and b"--web-origin https://evil.example" in answer,
+          "the refusal says why and how to allow it (%r)" % answer[-160:])
+    async with websockets.connect("ws://127.0.0.1:%d/" % q, origin="http://127.0.0.1:%d" % q) as ws:
+        await ws.send(osc("/sync", "i", 3))
+        check(await recv_osc(ws, "/synced") == [3], "this server's own page opens the WebSocket")
+
+
 async def websocket_part(server):
     q = server.query_port
     async with websockets.connect("ws://127.0.0.1:%d/" % q, max_size=1 << 20) as ws:
@@ -355,6 +381,7 @@ with Server(versor, patch) as server:
     check(curl(q, "/?HOST_INFO")[0] == 200, "served after the bad requests")
 
     asyncio.run(websocket_notify(server))
+    asyncio.run(websocket_origin(server))
     asyncio.run(websocket_part(server))
     code = server.stop()
     check(code == 0, "SIGTERM: exit 0 (%r)" % code)

@@ -60,13 +60,15 @@ struct QueryOptions {
   double reply_rate = 200, reply_burst = 100;  // OSC replies per second per WebSocket client
   std::chrono::seconds interest{2};            // snapshots are taken while a request was this recent
   std::string web_root;                        // the browser surface's folder (web/); empty: none served
+  std::vector<std::string> origins;            // pages served elsewhere that may open the WebSocket (origin.hpp)
 };
 
 struct QueryCounters {
   std::atomic<std::uint64_t> requests{0}, not_found{0}, bad_requests{0}, bad_methods{0}, headers_too_large{0},
       bodies_too_large{0}, bad_upgrades{0}, not_allowed{0}, refused_connections{0}, websockets{0}, dropped_clients{0},
       pushed{0}, packets{0}, packets_refused{0}, replies_suppressed{0}, notifications{0}, stale_answers{0},
-      files{0};  // the browser surface's files served
+      files{0},  // the browser surface's files served
+      bad_origins{0};  // WebSocket upgrades from another site's page, refused (origin.hpp)
 };
 
 class QueryServer {
