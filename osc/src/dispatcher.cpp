@@ -284,6 +284,14 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
   if (!validate(n, m, c, why, detail)) return false;
   const std::int64_t now = engine_.now();
   c.time = at;
+  // a timetag far ahead waits in memory: at most limits_.max_waiting of them (the audio heap; the render
+  // thread's, whose count it publishes each frame, plus what its queue holds)
+  if (at >= 0 && (heap_.size() >= limits_.max_waiting ||
+                  shared_.held.load(std::memory_order_relaxed) + render_.size_approx() >= limits_.max_waiting)) {
+    why = Reason::queue_full;
+    detail = std::to_string(limits_.max_waiting) + " timed commands already wait for their time";
+    return false;
+  }
 
   switch (n.action) {
     case Action::status:

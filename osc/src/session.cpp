@@ -150,6 +150,7 @@ void Session::frame(std::int64_t end) {
     apply(held_[i]);
   }
   held_.resize(kept);
+  shared_.held.store(kept, std::memory_order_relaxed);
   // /sync: the engine's commands before it applied, no reload or edit in flight
   const std::int64_t now = engine_->now();
   std::size_t waiting = 0;

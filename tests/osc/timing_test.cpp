@@ -100,3 +100,32 @@ TEST(Timing, ALiveClockFollowsTheEngine) {
 }
 
 }  // namespace
+
+// A timetag far ahead waits in memory, so only so many may wait: past Limits::max_waiting a timed
+// message is refused (queue_full, counted as rejected), and one due now is still taken.
+TEST(Timing, TimedCommandsWaitingAreBounded) {
+  Rig rig;
+  const auto clock = AudioClock::fixed(origin, 48000);
+  const std::size_t limit = Limits{}.max_waiting;
+  const std::string m = Writer("/voice/tone/gain_db").f(-20).bytes();
+  const std::string far = bundle(clock.timetag(48000LL * 3600), std::span(&m, 1));  // an hour ahead
+  for (std::size_t k = 0; k < limit + 10; ++k) {
+    rig.send(far);
+    if (k % 4096 == 4095) {
+      rig.session->frame(rig.session->frame_end(rig.session->frames()));  // the render thread takes its share
+      (void)rig.replies();
+    }
+  }
+  rig.session->frame(rig.session->frame_end(rig.session->frames()));
+  EXPECT_EQ(rig.dispatcher->waiting(), limit);
+  EXPECT_EQ(rig.shared.held.load(), limit);
+  EXPECT_EQ(rig.dispatcher->counters().accepted.load(), limit);
+  EXPECT_EQ(rig.dispatcher->counters().rejected.load(), 10u);
+  const auto r = rig.replies();
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r.back().address, "/fail");
+  ASSERT_GE(r.back().strings.size(), 2u);
+  EXPECT_EQ(r.back().strings[1].rfind("queue_full", 0), 0u) << r.back().strings[1];
+  rig.send(Writer("/voice/tone/gain_db").f(-30).bytes());  // untimed: not held back
+  EXPECT_EQ(rig.dispatcher->counters().accepted.load(), limit + 1);
+}

@@ -77,6 +77,7 @@ struct Limits {
   std::size_t max_blob = 16384;   // bytes of one blob
   std::size_t max_args = 64;      // arguments of one message
   std::size_t max_address = 512;  // bytes of an address
+  std::size_t max_waiting = 1 << 16;  // timed commands waiting for their samples, and for their frames
 };
 
 class Sink {
