@@ -365,7 +365,8 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
     const auto received = dispatcher.counters().received.load();
     char line[256];
     std::snprintf(line, sizeof line, "\r\033[K  DSP %4.1f%%  voices %d  clients %d  msgs/s %.0f  rejected %llu%s",
-                  100.0 * shared.average_load.load(), engine.active_voices(), shared.clients.load(),
+                  100.0 * shared.average_load.load(), engine.active_voices(),
+                  shared.clients.load() + shared.web_clients.load(),
                   static_cast<double>(received - last_received) / s,
                   static_cast<unsigned long long>(dispatcher.counters().rejected.load()),
                   recording.path().empty() ? "" : "  ● rec");

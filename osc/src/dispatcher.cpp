@@ -454,7 +454,7 @@ void Dispatcher::status_reply(Peer to) {
   w.d(engine_.config().sample_rate);
   w.h(static_cast<std::int64_t>(counters_.received.load())).h(static_cast<std::int64_t>(counters_.rejected.load()));
   w.h(static_cast<std::int64_t>(counters_.late.load()));
-  w.i(shared_.clients.load()).i(static_cast<std::int32_t>(space_->version()));
+  w.i(shared_.clients.load() + shared_.web_clients.load()).i(static_cast<std::int32_t>(space_->version()));
   w.h(static_cast<std::int64_t>(shared_.stale.load()));  // appended: older clients keep their fields
   w.h(static_cast<std::int64_t>(shared_.overruns.load()));
   outbox_.push({to, w.bytes(), false});

@@ -359,7 +359,7 @@ struct QueryServer::Impl::Ws : std::enable_shared_from_this<Ws> {
   }
   ~Ws() {
     --m.connections;
-    if (open) m.ws_clients.fetch_sub(1), m.opened(peer, false);
+    if (open) m.ws_clients.fetch_sub(1), m.shared.web_clients.fetch_sub(1), m.opened(peer, false);
     m.clients.erase(peer);
   }
 
@@ -382,6 +382,7 @@ struct QueryServer::Impl::Ws : std::enable_shared_from_this<Ws> {
       self->open = true;
       self->m.opened(self->peer, true);
       self->m.ws_clients.fetch_add(1);
+      self->m.shared.web_clients.fetch_add(1);
       self->m.counters.websockets.fetch_add(1, std::memory_order_relaxed);
       self->m.clients[self->peer] = self->weak_from_this();
       self->read();

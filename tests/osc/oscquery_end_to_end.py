@@ -253,6 +253,14 @@ async def websocket_origin(server):
     async with websockets.connect("ws://127.0.0.1:%d/" % q, origin="http://127.0.0.1:%d" % q) as ws:
         await ws.send(osc("/sync", "i", 3))
         check(await recv_osc(ws, "/synced") == [3], "this server's own page opens the WebSocket")
+        # /status.reply's clients count the WebSocket clients open
+        await ws.send(osc("/status"))
+        before = (await recv_osc(ws, "/status.reply"))[10]
+        async with websockets.connect("ws://127.0.0.1:%d/" % q):
+            await asyncio.sleep(0.1)
+            await ws.send(osc("/status"))
+            during = (await recv_osc(ws, "/status.reply"))[10]
+        check(before >= 1 and during == before + 1, "a second WebSocket client counted: clients %d, then %d" % (before, during))
 
 
 async def websocket_part(server):

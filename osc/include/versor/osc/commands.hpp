@@ -85,6 +85,7 @@ struct Shared {
   std::atomic<double> output_gain_db{0};  // for a voice's gain sent straight to the engine
   std::atomic<int> entities{0}, voices{0};
   std::atomic<int> subscribers{0}, clients{0};       // of the state stream; peers known (set by the server)
+  std::atomic<int> web_clients{0};                   // WebSocket clients open (set by the OSCQuery server)
   std::atomic<float> average_load{0}, peak_load{0};  // DSP load (fractions); the peak since the last /status
   std::atomic<std::uint64_t> xruns{0};
   std::atomic<std::uint64_t> frames{0}, applied{0}, stale{0}, reloads{0};
