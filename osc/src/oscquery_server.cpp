@@ -214,10 +214,11 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
       }
       return upgrade();
     }
-    if (request.method() != http::verb::get) {
+    if (request.method() != http::verb::get && request.method() != http::verb::head) {
       m.counters.bad_methods.fetch_add(1, std::memory_order_relaxed);
       return error(http::status::method_not_allowed,
-                   "method " + std::string(request.method_string()) + " (only GET, and the WebSocket upgrade)", false);
+                   "method " + std::string(request.method_string()) + " (only GET, HEAD and the WebSocket upgrade)",
+                   false);
     }
     const std::string_view target(request.target().data(), request.target().size());
     const std::size_t q = target.find('?');
@@ -310,9 +311,14 @@ struct QueryServer::Impl::Http : std::enable_shared_from_this<Http> {
     }
     if (!location.empty()) response->set(http::field::location, location);
     if (page_response) web_headers(*response);
-    if (status == http::status::method_not_allowed) response->set(http::field::allow, "GET");
+    if (status == http::status::method_not_allowed) response->set(http::field::allow, "GET, HEAD");
     response->keep_alive(!close_after && request.keep_alive());
     response->prepare_payload();
+    if (request.method() == http::verb::head) {  // GET's headers, its length included, and no body
+      const std::size_t length = response->body().size();
+      response->body().clear();
+      response->content_length(length);
+    }
     stream.expires_after(m.options.read_timeout);
     http::async_write(stream, *response, [self = shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec || !self->response->keep_alive()) return self->close();

@@ -374,6 +374,10 @@ with Server(versor, patch) as server:
     code, body = curl(q, "/voice/tone/frequency?NONSENSE")
     check(code == 400 and "NONSENSE" in json.loads(body)["ERROR"], "400 for an unknown attribute (%r)" % body)
     check(curl(q, "/", "-X", "POST")[0] == 405, "405 for POST")
+    head = subprocess.run(["curl", "-s", "-I", "-m", "10", "http://127.0.0.1:%d/?HOST_INFO" % q], capture_output=True, text=True).stdout
+    whole = curl(q, "/?HOST_INFO")[1]
+    check(head.startswith("HTTP/1.1 200") and ("content-length: %d" % len(whole.encode())) in head.lower(),
+          "HEAD: GET's status and length, no body (%r)" % head[:200])
     check(curl(q, "/", "-X", "DELETE")[0] == 405, "405 for DELETE")
     check(curl(q, "/", "-H", "X-Filler: " + "a" * 20000)[0] == 431, "431 for headers beyond 8 KiB")
     check(curl(q, "/", "-H", "Connection: Upgrade", "-H", "Upgrade: websocket")[0] == 400,
