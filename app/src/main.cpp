@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
 #ifdef VERSOR_HAVE_SCENE
   versor::app::CheckOptions check_options;
   auto* check = app.add_subcommand("check", "validate a patch and print what it holds (docs/patch.md)");
-  check->add_option("patch", check_options.patch, "the patch file")->required();
+  check->add_option("patch", check_options.patch, "the patch file (none: the default piece)");
   versor::app::RenderOptions render_options;
   auto* render = app.add_subcommand(
       "render", "render a patch offline: DIR/audio.wav, DIR/frames/NNNNNN.png, DIR/video.mp4 (docs/show.md)");

@@ -1,4 +1,4 @@
-# `versor run` without a patch plays the default piece: its address space (--print-address-space, which
+# `versor run` (and `versor check`) without a patch take the default piece: its address space (--print-address-space, which
 # prints and exits) has the piece's voices; the copy it reads is written under $TMPDIR and removed at exit.
 #   /usr/bin/python3 run_default.py <versor> <work folder>
 import os, shutil, subprocess, sys
@@ -16,4 +16,8 @@ check(r.returncode == 0, "versor run --print-address-space without a patch exits
 for v in ("left_tone", "right_tone", "ring_tone", "drift_noise"):
     check("/voice/%s/frequency" % v in r.stdout, "the address space has the default piece's voice %s" % v)
 check(os.listdir(tmp) == [], "the default piece's copy is removed at exit")
+# and `versor check` without a patch says what the default piece holds
+r = subprocess.run([versor, "check"], capture_output=True, text=True, timeout=60)
+check(r.returncode == 0 and r.stdout.startswith("default piece: ok") and "ring_tone on ring" in r.stdout,
+      "versor check without a patch checks the default piece (%r)" % r.stdout[:80])
 shutil.rmtree(tmp, ignore_errors=True)
