@@ -292,6 +292,13 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
     detail = std::to_string(limits_.max_waiting) + " timed commands already wait for their time";
     return false;
   }
+  // edits wait while one is built (a flood of /entity/new during a reload): at most limits_.max_edits
+  if ((n.action == Action::entity_new || n.action == Action::entity_remove || n.action == Action::patch_load) &&
+      shared_.edits.load(std::memory_order_relaxed) >= limits_.max_edits) {
+    why = Reason::queue_full;
+    detail = std::to_string(limits_.max_edits) + " edits already wait for the one being built";
+    return false;
+  }
 
   switch (n.action) {
     case Action::status:

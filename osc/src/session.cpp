@@ -134,6 +134,7 @@ void Session::poll_jobs() {
     edits_.pop_front();
     apply(c);
   }
+  shared_.edits.store(edits_.size(), std::memory_order_relaxed);
 }
 
 void Session::frame(std::int64_t end) {
@@ -223,6 +224,7 @@ void Session::apply(Command& c) {
   const bool edit = c.kind == Action::entity_new || c.kind == Action::entity_remove || c.kind == Action::patch_load;
   if (edit && job_) {
     edits_.push_back(std::move(c));
+    shared_.edits.store(edits_.size(), std::memory_order_relaxed);
     return;
   }
   vs::Scene& s = *scene_;

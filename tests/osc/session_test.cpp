@@ -137,3 +137,31 @@ TEST(Session, AMappingsTransferIsSetAndChecked) {
 }
 
 }  // namespace
+
+// Edits wait while one is built; past Limits::max_edits waiting, another is refused (queue_full, counted
+// as rejected) rather than held without bound, and those held are all made.
+TEST(Session, EditsWaitingAreBounded) {
+  Rig rig;
+  rig.dispatcher = std::make_unique<Dispatcher>(rig.session->engine(), 1, rig.queue, rig.outbox, rig.shared,
+                                                AudioClock::fixed(origin, 48000), Limits{.max_edits = 4});
+  rig.dispatcher->set_space(rig.session->space());
+  const auto make = [&](int k) { rig.send(Writer("/entity/new").s("e" + std::to_string(k)).s("frame").bytes()); };
+  make(0);
+  rig.session->frame(rig.session->frame_end(0));  // e0 being built
+  for (int k = 1; k <= 5; ++k) make(k);
+  rig.session->frame(rig.session->frame_end(1));  // e1 built next, e2..e5 (or e1..e5) waiting: at least 4
+  EXPECT_GE(rig.shared.edits.load(), 4u);
+  make(6);
+  EXPECT_EQ(rig.dispatcher->counters().rejected.load(), 1u);
+  rig.settle();
+  int done = 0, full = 0;
+  for (const auto& r : rig.replies()) {
+    done += r.address == "/done";
+    full += r.address == "/fail" && r.strings.size() > 1 && r.strings[1].rfind("queue_full", 0) == 0;
+  }
+  EXPECT_EQ(done, 6);
+  EXPECT_EQ(full, 1);
+  for (int k = 0; k <= 5; ++k) EXPECT_TRUE(rig.session->scene().find_entity("e" + std::to_string(k))) << k;
+  EXPECT_FALSE(rig.session->scene().find_entity("e6"));
+  EXPECT_EQ(rig.shared.edits.load(), 0u);
+}

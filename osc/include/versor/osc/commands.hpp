@@ -91,6 +91,7 @@ struct Shared {
   std::atomic<std::uint64_t> frames{0}, applied{0}, stale{0}, reloads{0};
   std::atomic<std::uint64_t> deadline_misses{0};  // audio blocks that missed their deadline (the host's count)
   std::atomic<std::uint64_t> held{0};      // timed commands the render thread holds for their frames
+  std::atomic<std::uint64_t> edits{0};     // edits it holds while one is being built
   std::atomic<std::uint64_t> overruns{0};  // of those, the blocks whose work alone took longer than a period
 };
 

@@ -78,6 +78,7 @@ struct Limits {
   std::size_t max_args = 64;      // arguments of one message
   std::size_t max_address = 512;  // bytes of an address
   std::size_t max_waiting = 1 << 16;  // timed commands waiting for their samples, and for their frames
+  std::size_t max_edits = 1024;       // entity edits and loads waiting while one is being built
 };
 
 class Sink {
