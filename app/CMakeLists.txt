@@ -27,6 +27,12 @@ if(TARGET versor::scene)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/patches/default.toml)
   target_sources(versor PRIVATE src/patch_commands.cpp src/render_command.cpp src/render_progress.cpp
     src/default_piece.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_piece_text.cpp)
+  target_sources(versor PRIVATE src/spatialiser_option.cpp)  # --spatialiser of render and run
+  # vbap:LAYOUT's stock layouts (patches/layouts), from the source tree until installed
+  target_compile_definitions(versor PRIVATE VERSOR_LAYOUT_DIR="${PROJECT_SOURCE_DIR}/patches/layouts")
+  if(VERSOR_INSTALL)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/patches/layouts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/versor/layouts)
+  endif()
   target_include_directories(versor PRIVATE src)
   target_link_libraries(versor PRIVATE versor::scene)
   target_compile_definitions(versor PRIVATE VERSOR_HAVE_SCENE=1)

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   render->add_flag("--no-video", render_options.no_video, "the sound and the frames, no video.mp4");
   render->add_option("--fps", render_options.fps, "frames per second (default: the patch's [render] fps)");
   render->add_option("--spatialiser", render_options.spatialiser,
-                     "stereo, vbap, ambisonics or binaural (default: the patch's [output])");
+                     "stereo, binaural, ambisonics, hoa1..hoa3, vbap or vbap:LAYOUT (default: the patch's [output])");
   render->add_flag("--quiet", render_options.quiet, "no progress bar");
   render->add_option("--score", render_options.score,
                      "a score of timed OSC messages, text or scsynth's NRT (docs/osc.md, Scores)");
@@ -112,6 +112,9 @@ int main(int argc, char** argv) {
   run->add_option("--audio", run_options.audio, "device (PortAudio, default) or none (a clocked thread, no sound)");
   run->add_option("--device", run_options.device, "the output device: a name, a unique part of one, or an index");
   run->add_option("--host-api", run_options.host_api, "the host API: JACK, ALSA, ...");
+  run->add_option("--spatialiser", run_options.spatialiser,
+                  "stereo, binaural, ambisonics, hoa1..hoa3, vbap or vbap:LAYOUT (default: the patch's [output]; "
+                  "kept at every reload)");
   run->add_option("--osc-port", run_options.osc_port, "the OSC port, UDP and TCP (default 57130)");
   run->add_option("--oscquery-port", run_options.oscquery_port,
                   "the OSCQuery port, HTTP and WebSocket (default 57131; 0: any free port, printed at the start)");

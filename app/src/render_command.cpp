@@ -18,6 +18,7 @@
 #include "patch_commands.hpp"
 #include "render_progress.hpp"
 #include "size_option.hpp"
+#include "spatialiser_option.hpp"
 #ifdef VERSOR_HAVE_OSC
 #include <versor/osc/score.hpp>
 #endif
@@ -52,14 +53,6 @@ struct StopOnSignal {
   StopOnSignal& operator=(const StopOnSignal&) = delete;
 };
 
-std::optional<scene::SpatialiserName> spatialiser(const std::string& s) {
-  if (s == "stereo") return scene::SpatialiserName::stereo;
-  if (s == "vbap") return scene::SpatialiserName::vbap;
-  if (s == "ambisonics") return scene::SpatialiserName::ambisonics;
-  if (s == "binaural") return scene::SpatialiserName::binaural;
-  return std::nullopt;
-}
-
 // The folder made (with its parents) and tried with a file of this process's own: "" or why not.
 std::string writable_folder(const fs::path& folder) {
   std::error_code ec;
@@ -87,16 +80,16 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     err << "versor render: --size must be WxH (e.g. 1280x720), got '" << o.size << "'\n";
     return 1;
   }
-  const auto spatial = spatialiser(o.spatialiser);
-  if (!o.spatialiser.empty() && !spatial) {
-    err << "versor render: --spatialiser must be stereo, vbap, ambisonics or binaural, got '" << o.spatialiser << "'\n";
+  std::optional<SpatialiserChoice> spatial;
+  if (!o.spatialiser.empty() && !(spatial = parse_spatialiser(o.spatialiser))) {
+    err << "versor render: --spatialiser must be " << spatialiser_words() << ", got '" << o.spatialiser << "'\n";
     return 1;
   }
-  if (!o.score.empty() && (o.fps != 0 || spatial)) {
-    err << "versor render: --fps and --spatialiser cannot be used with --score (the score's session reads the "
-           "patch as written)\n";
-    return 1;
-  }
+  if (spatial)
+    if (const std::string why = resolve_spatialiser(*spatial, o.patch); !why.empty()) {
+      err << "versor render: --spatialiser " << o.spatialiser << ": " << why << "\n";
+      return 1;
+    }
   const bool frames = !o.audio_only;
 #ifndef VERSOR_HAVE_RENDER
   if (frames) {
@@ -112,9 +105,18 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     for (const auto& d : loaded.errors) err << d.to_string() << "\n";
     return 1;
   }
+  // the command line's --fps and --spatialiser over the patch's: here, and in a score's session alike
+  const scene::PatchAdjust adjust = [fps = o.fps, spatial](scene::Patch& p) {
+    if (fps != 0) p.render.fps = fps;
+    if (spatial) (void)apply_spatialiser(*spatial, p);
+  };
   scene::Patch patch = *loaded.patch;
-  if (o.fps != 0) patch.render.fps = o.fps;
-  if (spatial) patch.output.spatialiser = *spatial;
+  adjust(patch);
+  if (spatial)
+    if (const std::string why = apply_spatialiser(*spatial, patch); !why.empty()) {
+      err << "versor render: --spatialiser " << o.spatialiser << ": " << why << "\n";
+      return 1;
+    }
   {
     auto built = scene::Scene::build(patch);  // an unknown entity or parameter in a mapping, ... (where and what)
     if (!built) {
@@ -198,6 +200,7 @@ int run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
 #ifdef VERSOR_HAVE_OSC
       osc::ScoreRender sr;
       sr.patch = o.patch.empty() ? default_piece_file() : o.patch;
+      sr.adjust = adjust;
       sr.seconds = o.seconds;
       sr.file = wav.string();
       sr.stop = &stop_requested;

@@ -3,6 +3,7 @@
 #include "run.hpp"
 
 #include "default_piece.hpp"
+#include "spatialiser_option.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -202,16 +203,40 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
     err << "versor run: --audio is device or none, not '" << o.audio << "'\n";
     return 2;
   }
+  // --spatialiser over the patch's: checked here, then applied to every load of the session (reloads too)
+  scene::PatchAdjust adjust;
+  std::string adjust_error;                // the first load's (on this thread; reloads run on others)
+  std::atomic<bool> adjusted_once{false};
+  if (!o.spatialiser.empty()) {
+    auto choice = parse_spatialiser(o.spatialiser);
+    if (!choice) {
+      err << "versor run: --spatialiser must be " << spatialiser_words() << ", not '" << o.spatialiser << "'\n";
+      return 2;
+    }
+    if (const std::string why = resolve_spatialiser(*choice, o.patch); !why.empty()) {
+      err << "versor run: --spatialiser " << o.spatialiser << ": " << why << "\n";
+      return 1;
+    }
+    adjust = [choice = *choice, &adjust_error, &adjusted_once](scene::Patch& p) {
+      std::string why = apply_spatialiser(choice, p);
+      if (!adjusted_once.exchange(true)) adjust_error = std::move(why);
+    };
+  }
   osc::RenderQueue queue(1 << 15);
   osc::Outbox outbox;
   osc::Shared shared;
   std::unique_ptr<osc::Session> session;
   try {
-    session = std::make_unique<osc::Session>(osc::SessionOptions{.patch = o.patch}, queue, outbox, shared);
+    session = std::make_unique<osc::Session>(osc::SessionOptions{.patch = o.patch, .adjust = adjust}, queue, outbox,
+                                             shared);
   } catch (const std::exception& e) {
-    err << "versor run: " << o.patch << ": " << e.what() << "\n";
+    if (adjust_error.empty()) err << "versor run: " << o.patch << ": " << e.what() << "\n";
+  }
+  if (!adjust_error.empty()) {  // the patch cannot take it (its engine is not made)
+    err << "versor run: --spatialiser " << o.spatialiser << ": " << adjust_error << "\n";
     return 1;
   }
+  if (!session) return 1;
   if (o.print_space) {
     out << osc::markdown(*session->space(), session->scene());
     return 0;

@@ -25,6 +25,7 @@ struct RunOptions {
   bool headless = false;
   std::string audio = "device";  // or "none"
   std::string device, host_api;  // default: the patch's [output]
+  std::string spatialiser;       // over the patch's [output] spatialiser, at every reload too (spatialiser_option.hpp)
   int osc_port = 57130;
   int oscquery_port = 57131;  // HTTP and WebSocket (docs/osc.md, OSCQuery); 0: any free port
   bool no_mdns = false;

@@ -384,7 +384,7 @@ ScoreRenderResult render_score(const ScoreRender& o, const Score& score) {
   RenderQueue queue(1 << 15);
   Outbox outbox;
   Shared shared;
-  Session session(SessionOptions{.patch = o.patch, .watch = false}, queue, outbox, shared);
+  Session session(SessionOptions{.patch = o.patch, .watch = false, .adjust = o.adjust}, queue, outbox, shared);
   audio::Engine& engine = session.engine();
   const int rate = static_cast<int>(engine.config().sample_rate), block = engine.config().block_size;
   constexpr Timetag origin = Timetag{1} << 32;  // any time after "immediately"

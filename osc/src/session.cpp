@@ -43,14 +43,32 @@ std::vector<std::string> osc_errors(const vs::Patch& p) {
   return out;
 }
 
+// What of the engine's making a reloaded patch asks otherwise ("" when nothing): the engine is made once,
+// so such a change is heard only after a restart, and the operator is told so.
+std::string engine_change(const vs::OutputSpec& was, const vs::OutputSpec& now) {
+  constexpr const char* names[] = {"stereo", "vbap", "ambisonics", "binaural"};
+  std::string out;
+  const auto add = [&](const std::string& what) { out += (out.empty() ? "" : ", ") + what; };
+  if (was.spatialiser != now.spatialiser)
+    add(std::string("spatialiser ") + names[static_cast<int>(was.spatialiser)] + " -> " +
+        names[static_cast<int>(now.spatialiser)]);
+  else if (was.spatialiser != vs::SpatialiserName::stereo && was.order != now.order)
+    add("order " + std::to_string(was.order) + " -> " + std::to_string(now.order));
+  if (was.layout_file != now.layout_file || was.decode != now.decode) add("layout");
+  if (was.sample_rate != now.sample_rate || was.block_size != now.block_size) add("sample rate or block size");
+  return out;
+}
+
 }  // namespace
 
 Session::Session(SessionOptions options, RenderQueue& queue, Outbox& outbox, Shared& shared)
     : options_(std::move(options)), queue_(queue), outbox_(outbox), shared_(shared) {
-  source_ = std::make_unique<vs::PatchSource>(options_.patch, options_.watch ? options_.poll : std::chrono::hours(24));
+  source_ = std::make_unique<vs::PatchSource>(options_.patch, options_.watch ? options_.poll : std::chrono::hours(24),
+                                              options_.adjust);
   auto first = source_->load();
   if (!first) throw std::runtime_error(joined(first.errors, 1 << 16));
   scene_ = std::move(first.scene);
+  engine_output_ = scene_->patch().output;
   engine_ = vs::make_engine(scene_->patch(), options_.max_voices);
   sound_ = std::make_unique<vs::SceneSound>(*engine_);
   std::error_code ec;
@@ -95,6 +113,8 @@ void Session::swap(std::unique_ptr<vs::Scene> next) {
   shared_.reloads.fetch_add(1, std::memory_order_relaxed);
   rebuild_space();
   if (on_scene) on_scene(*scene_);
+  if (const std::string c = engine_change(engine_output_, scene_->patch().output); !c.empty() && log)
+    log("reload: [output] " + c + ": the running sound keeps what it started with until a restart");
   if (const auto errors = osc_errors(scene_->patch()); !errors.empty() && log) log("[osc]: " + joined(errors, 1 << 16));
 }
 
@@ -340,7 +360,8 @@ void Session::apply(Command& c) {
         refuse(c, Reason::refused, "no patch file " + p.string());
         return;
       }
-      auto source = std::make_unique<vs::PatchSource>(p, options_.watch ? options_.poll : std::chrono::hours(24));
+      auto source =
+          std::make_unique<vs::PatchSource>(p, options_.watch ? options_.poll : std::chrono::hours(24), options_.adjust);
       vs::PatchSource* raw = source.get();
       start_job(
           std::move(c), [raw] { return raw->load(); }, std::move(source));

@@ -133,6 +133,28 @@ TEST(Reload, AChangedFileIsPickedUp) {
   EXPECT_TRUE(next->find_entity("b").has_value());
 }
 
+// The adjust given to a PatchSource (a command line's override) is applied to the first load and to a
+// reload alike, whatever the file says: the patch asks for stereo, then binaural; both loads are hoa2.
+TEST(Reload, TheAdjustIsAppliedToEveryLoad) {
+  Folder dir("adjust");
+  const fs::path file = dir.write("piece.toml", "[[entity]]\nname = \"a\"\n");
+  vs::PatchSource source(file, 20ms, [](vs::Patch& p) {
+    p.output.spatialiser = vs::SpatialiserName::ambisonics;
+    p.output.order = 2;
+  });
+  auto first = source.load();
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first.scene->patch().output.spatialiser, vs::SpatialiserName::ambisonics);
+  dir.write("piece.toml", "[output]\nspatialiser = \"binaural\"\norder = 1\n[[entity]]\nname = \"b\"\n");
+  auto next = wait_for(source);
+  ASSERT_NE(next, nullptr);
+  ASSERT_TRUE(next->find_entity("b").has_value()) << "the edited file is the one loaded";
+  EXPECT_EQ(next->patch().output.spatialiser, vs::SpatialiserName::ambisonics);
+  EXPECT_EQ(next->patch().output.order, 2);
+  EXPECT_EQ(vs::load_scene(file).scene->patch().output.spatialiser, vs::SpatialiserName::binaural)
+      << "without the adjust, the file's own";
+}
+
 // A render across a swap in which one voice keeps its name and sound (it glides to 440 Hz), one is
 // replaced by another of a different waveform (crossfaded), and one is removed (released): the largest
 // sample-to-sample step near the swap stays within what the voices' own slopes give elsewhere.

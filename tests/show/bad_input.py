@@ -1,7 +1,8 @@
 # Bad input to `versor render` gives one clear message and renders nothing: an output folder that cannot
 # be made (under a regular file) or written (read-only, when not root), an unknown entity or parameter in a
 # mapping (named, with the patch's file:line), a score line with an error (named by its line), and options
-# out of range. Each exits 1 with one line on stderr, and no audio.wav is left behind.
+# out of range, a spatialiser that cannot be had (an order above 3, vbap without a layout, an unknown
+# layout). Each exits 1 with one line on stderr, and no audio.wav is left behind.
 #   /usr/bin/python3 bad_input.py <versor> <tests/show folder> <work folder> <parts built: e.g. osc,render>
 import os, shutil, stat, sys
 
@@ -48,6 +49,9 @@ if has_render:  # the pictures' sizes are render/'s
     refused("size", [side, "--size", "8x8"], "8x8", "out of range")
 refused("size spelling", [side, "--size", "big"], "--size", "WxH")
 refused("spatialiser", [side, "--spatialiser", "surround"], "--spatialiser", "surround")
+refused("ambisonic order", [side, "--audio-only", "--spatialiser", "hoa4"], "--spatialiser", "hoa4", "hoa1 ... hoa3")
+refused("vbap without a layout", [side, "--audio-only", "--spatialiser", "vbap"], "vbap:LAYOUT")
+refused("an unknown layout", [side, "--audio-only", "--spatialiser", "vbap:nowhere"], "nowhere", "layout")
 refused("fps", [side, "--fps", "0.5"], "--fps")
 refused("sound file with frames", [side], "frames", out=os.path.join(base, "x.wav"))
 shutil.rmtree(base, ignore_errors=True)

@@ -17,13 +17,14 @@ std::string read_all(const std::filesystem::path& p) {
 
 }  // namespace
 
-SceneLoad load_scene(const std::filesystem::path& file) {
+SceneLoad load_scene(const std::filesystem::path& file, const PatchAdjust& adjust) {
   SceneLoad out;
-  const LoadedPatch loaded = load_patch(file);
+  LoadedPatch loaded = load_patch(file);
   if (!loaded) {
     for (const auto& d : loaded.errors) out.errors.push_back(d.to_string());
     return out;
   }
+  if (adjust) adjust(*loaded.patch);
   Scene::Built built = Scene::build(*loaded.patch);
   if (!built) {
     for (const auto& d : built.errors) out.errors.push_back(d.to_string());
@@ -33,8 +34,8 @@ SceneLoad load_scene(const std::filesystem::path& file) {
   return out;
 }
 
-PatchSource::PatchSource(std::filesystem::path file, std::chrono::milliseconds poll)
-    : file_(std::move(file)), poll_(poll) {}
+PatchSource::PatchSource(std::filesystem::path file, std::chrono::milliseconds poll, PatchAdjust adjust)
+    : file_(std::move(file)), poll_(poll), adjust_(std::move(adjust)) {}
 
 PatchSource::~PatchSource() {
   {
@@ -46,7 +47,7 @@ PatchSource::~PatchSource() {
 }
 
 SceneLoad PatchSource::load() {
-  SceneLoad first = load_scene(file_);
+  SceneLoad first = load_scene(file_, adjust_);
   // the files to watch: those the patch read, or at least the patch itself
   std::vector<std::filesystem::path> files{file_};
   if (first.scene) files = first.scene->patch().files;
@@ -95,7 +96,7 @@ bool PatchSource::changed() {
 
 void PatchSource::reload() {
   ++attempts_;
-  SceneLoad next = load_scene(file_);
+  SceneLoad next = load_scene(file_, adjust_);
   std::lock_guard lock(mutex_);
   if (next.scene) {
     // watch what the new patch reads (an include may have come or gone)

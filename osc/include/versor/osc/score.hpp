@@ -27,6 +27,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include <versor/scene/reload.hpp>
 
 #include "versor/osc/packet.hpp"
 #include "versor/osc/space.hpp"
@@ -97,6 +98,7 @@ void check_score(Dispatcher& dispatcher, const Score& score);
 
 struct ScoreRender {
   std::filesystem::path patch;
+  scene::PatchAdjust adjust = {};  // applied to the patch before it is built (versor render's --fps, --spatialiser)
   double seconds = 10;
   std::string file;                                    // a .wav or .flac file ("" with a sink: no file)
   const std::atomic<bool>* stop = nullptr;             // set: stop at the next block

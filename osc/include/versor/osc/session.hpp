@@ -38,6 +38,9 @@ struct SessionOptions {
   std::chrono::milliseconds poll{250};  // the patch's files are looked at this often (hot reload)
   bool watch = true;                    // false: reload only when asked (/patch/reload)
   int max_voices = 0;
+  // Applied to the patch before every build: the first load, each reload and /patch/load (the host's
+  // override of the patch's [output], e.g. `versor run --spatialiser`).
+  scene::PatchAdjust adjust = {};
 };
 
 class Session {
@@ -100,6 +103,7 @@ class Session {
   std::unique_ptr<audio::Engine> engine_;
   std::unique_ptr<scene::SceneSound> sound_;
   std::shared_ptr<const AddressSpace> space_;
+  scene::OutputSpec engine_output_;  // what the engine was made from (a reload cannot change it)
   std::uint32_t version_ = 1;
   std::filesystem::path folder_;  // the first patch's folder: /patch/load stays inside it
   std::int64_t start_ = 0, frames_ = 0;

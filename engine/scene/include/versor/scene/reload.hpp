@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -34,12 +35,16 @@ struct SceneLoad {
   std::vector<std::string> errors;
   [[nodiscard]] explicit operator bool() const noexcept { return scene != nullptr; }
 };
-// Loads, validates and builds (on the calling thread).
-[[nodiscard]] SceneLoad load_scene(const std::filesystem::path& file);
+// A change made to every patch loaded before it is built (a command line's override of the patch's
+// [output], as `versor run --spatialiser`): applied to the first load and to every reload alike.
+using PatchAdjust = std::function<void(Patch&)>;
+// Loads, validates, adjusts (when given) and builds (on the calling thread).
+[[nodiscard]] SceneLoad load_scene(const std::filesystem::path& file, const PatchAdjust& adjust = {});
 
 class PatchSource {
  public:
-  explicit PatchSource(std::filesystem::path file, std::chrono::milliseconds poll = std::chrono::milliseconds(250));
+  explicit PatchSource(std::filesystem::path file, std::chrono::milliseconds poll = std::chrono::milliseconds(250),
+                       PatchAdjust adjust = {});
   ~PatchSource();
   PatchSource(const PatchSource&) = delete;
   PatchSource& operator=(const PatchSource&) = delete;
@@ -68,6 +73,7 @@ class PatchSource {
 
   std::filesystem::path file_;
   std::chrono::milliseconds poll_;
+  PatchAdjust adjust_;
   std::vector<std::pair<std::filesystem::path, Stamp>> stamps_;  // the watcher's own
   std::mutex mutex_;                                             // guards ready_, errors_, wake_
   std::condition_variable wake_cv_;
