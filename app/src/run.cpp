@@ -205,7 +205,7 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
   }
   // --spatialiser over the patch's: checked here, then applied to every load of the session (reloads too)
   scene::PatchAdjust adjust;
-  std::string adjust_error;                // the first load's (on this thread; reloads run on others)
+  std::string adjust_error;  // the first load's (on this thread; reloads run on others)
   std::atomic<bool> adjusted_once{false};
   if (!o.spatialiser.empty()) {
     auto choice = parse_spatialiser(o.spatialiser);

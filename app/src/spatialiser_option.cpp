@@ -15,7 +15,8 @@ fs::path find_layout(const std::string& name, fs::path from) {
   std::error_code ec;
   for (from = fs::absolute(from, ec);; from = from.parent_path()) {
     for (const char* sub : {"layouts", "patches/layouts"})
-      if (fs::is_regular_file(from / sub / (name + ".toml"), ec)) return (from / sub / (name + ".toml")).lexically_normal();
+      if (fs::is_regular_file(from / sub / (name + ".toml"), ec))
+        return (from / sub / (name + ".toml")).lexically_normal();
     if (from.empty() || from == from.parent_path()) return {};
   }
 }

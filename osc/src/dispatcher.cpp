@@ -324,6 +324,22 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
       if (!live_score(n.action, c, now, why, detail)) return false;
       if (from >= 0) outbox_.push({from, Writer("/done").s(n.address).bytes(), false});
       return true;
+    case Action::bind:  // each argument onto its target's range, applied there as if sent to it (bind.hpp)
+      for (std::size_t k = 0; k < n.targets.size(); ++k) {
+        const auto [a0, a1] = n.bound_in;
+        const auto [b0, b1] = n.bound_out[k];
+        const Node& t = (*space_)[n.targets[k]];
+        // y = b₀ + (x − a₀)(b₁ − b₀)/(a₁ − a₀), kept within [b₀, b₁] against rounding at the ends
+        const double y = std::clamp(b0 + (c.v[k] - a0) * (b1 - b0) / (a1 - a0), std::min(b0, b1), std::max(b0, b1));
+        const bool integer = std::find(t.signatures.begin(), t.signatures.end(), "f") == t.signatures.end();
+        Arg arg;
+        arg.type = integer ? 'i' : 'd';
+        arg.number = integer ? std::round(y) : y;
+        arg.integer = std::llround(y);
+        const Message sub{t.address, integer ? "i" : "d", std::span<const Arg>(&arg, 1), m.time, m.depth};
+        if (!apply(t, sub, at, from, why, detail)) return false;
+      }
+      return true;
     case Action::get:
       c.index = space_->find(c.strings[0]);
       break;
@@ -394,8 +410,7 @@ bool Dispatcher::live_score(Action a, const Command& c, std::int64_t now, Reason
       }
       if (a == Action::transport_play) transport_.play(now);
       if (a == Action::transport_stop) transport_.stop(now);
-      if (a == Action::transport_seek)
-        transport_.seek(std::llround(c.v[0] * engine_.config().sample_rate), now);
+      if (a == Action::transport_seek) transport_.seek(std::llround(c.v[0] * engine_.config().sample_rate), now);
       return true;
     case Action::record_score_start:
     case Action::record_score_stop:

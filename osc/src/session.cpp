@@ -76,8 +76,9 @@ Session::Session(SessionOptions options, RenderQueue& queue, Outbox& outbox, Sha
   sound_->start(*scene_, 0);
   rebuild_space();
   // the [osc] table's own keys (ADM-OSC, navigation): checked here, as the loader leaves them to us
-  if (const auto errors = osc_errors(scene_->patch()); !errors.empty())
-    throw std::runtime_error(joined(errors, 1 << 16));
+  auto errors = osc_errors(scene_->patch());
+  errors.insert(errors.end(), space_->errors().begin(), space_->errors().end());  // [[osc.bind]]
+  if (!errors.empty()) throw std::runtime_error(joined(errors, 1 << 16));
 }
 
 Session::~Session() {
@@ -115,7 +116,9 @@ void Session::swap(std::unique_ptr<vs::Scene> next) {
   if (on_scene) on_scene(*scene_);
   if (const std::string c = engine_change(engine_output_, scene_->patch().output); !c.empty() && log)
     log("reload: [output] " + c + ": the running sound keeps what it started with until a restart");
-  if (const auto errors = osc_errors(scene_->patch()); !errors.empty() && log) log("[osc]: " + joined(errors, 1 << 16));
+  auto errors = osc_errors(scene_->patch());
+  errors.insert(errors.end(), space_->errors().begin(), space_->errors().end());  // [[osc.bind]]
+  if (!errors.empty() && log) log("[osc]: " + joined(errors, 1 << 16));
 }
 
 void Session::start_job(Command c, std::function<vs::SceneLoad()> build, std::unique_ptr<vs::PatchSource> source) {
@@ -360,8 +363,8 @@ void Session::apply(Command& c) {
         refuse(c, Reason::refused, "no patch file " + p.string());
         return;
       }
-      auto source =
-          std::make_unique<vs::PatchSource>(p, options_.watch ? options_.poll : std::chrono::hours(24), options_.adjust);
+      auto source = std::make_unique<vs::PatchSource>(p, options_.watch ? options_.poll : std::chrono::hours(24),
+                                                      options_.adjust);
       vs::PatchSource* raw = source.get();
       start_job(
           std::move(c), [raw] { return raw->load(); }, std::move(source));

@@ -11,6 +11,7 @@
 #include <versor/scene/kinematics.hpp>
 
 #include "versor/osc/adm.hpp"
+#include "versor/osc/bind.hpp"
 #include "versor/osc/devices.hpp"
 #include "versor/osc/packet.hpp"
 
@@ -88,9 +89,13 @@ std::vector<std::pair<double, double>> same(int n, double lo, double hi) {
 
 bool is_pattern(std::string_view a) noexcept { return a.find_first_of("*?[]{}") != std::string_view::npos; }
 
-AddressSpace::AddressSpace(std::vector<Node> nodes, std::uint32_t version)
-    : nodes_(std::move(nodes)), version_(version) {
+AddressSpace::AddressSpace(std::vector<Node> nodes, std::uint32_t version, std::vector<std::string> errors)
+    : nodes_(std::move(nodes)), version_(version), errors_(std::move(errors)) {
   for (std::size_t i = 0; i < nodes_.size(); ++i) index_.emplace(nodes_[i].address, static_cast<int>(i));
+  for (Node& n : nodes_) {
+    n.targets.clear();
+    for (const auto& a : n.bound_to) n.targets.push_back(find(a));
+  }
 }
 
 int AddressSpace::find(std::string_view address) const {
@@ -313,8 +318,9 @@ AddressSpace build_space(const vs::Scene& scene, std::span<const std::uint32_t> 
   }
   add_adm_nodes(scene, b.nodes);
   add_device_nodes(scene, b.nodes);
+  BindResult bound = add_bindings(b.nodes, scene.patch());  // last: they name the nodes above
   std::stable_sort(b.nodes.begin(), b.nodes.end(), [](const Node& x, const Node& y) { return x.address < y.address; });
-  return AddressSpace(std::move(b.nodes), version);
+  return AddressSpace(std::move(b.nodes), version, std::move(bound.errors));
 }
 
 std::string markdown(const AddressSpace& space, const vs::Scene& scene) {

@@ -24,6 +24,10 @@ if(VERSOR_SYSTEM_PYTHON AND VERSOR_OSCSEND AND VERSOR_OSCDUMP)
       ${CMAKE_CURRENT_SOURCE_DIR}/patches/tone.toml ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(osc.${t} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   endforeach()
+  # a stock TouchOSC layout through patches/touch_surface.toml's [[osc.bind]] table
+  add_test(NAME osc.touch_bind COMMAND ${VERSOR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/touch_bind.py
+    $<TARGET_FILE:versor> ${PROJECT_SOURCE_DIR}/patches/touch_surface.toml ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(osc.touch_bind PROPERTIES TIMEOUT 60)
   # mDNS: avahi-daemon on a D-Bus of the test's own, avahi-browse as the peer (avahi-daemon, avahi-utils)
   find_program(VERSOR_AVAHI_DAEMON avahi-daemon PATHS /usr/sbin /sbin)
   find_program(VERSOR_AVAHI_BROWSE avahi-browse)

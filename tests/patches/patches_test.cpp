@@ -159,8 +159,8 @@ TEST(Patches, TouchSurfaceLayoutPlaysItsPatch) {
     }
   }
   EXPECT_TRUE(rig.replies().empty());
-  // a stock layout's address is refused, with the nearest known one
-  rig.send(Writer("/1/fader1").f(0.5f).bytes());
+  // a stock layout's control the patch does not bind is refused, with the nearest known one
+  rig.send(Writer("/2/push1").f(1.0f).bytes());
   const auto r = rig.replies();
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].address, "/fail");

@@ -58,14 +58,15 @@ enum class Action : std::uint8_t {
   sync,
   notify,
   get,
-  adm,           // an ADM-OSC object's position, gain, mute or width (adm.hpp)
-  navigate,      // the device server's navigation vocabulary (devices.hpp)
-  handshake,     // a controller app registering with this server as its hub (devices.hpp)
-  handshake_bye,  // and unregistering
-  midi_learn,     // arms MIDI learn for a parameter (the host's MIDI input)
+  adm,             // an ADM-OSC object's position, gain, mute or width (adm.hpp)
+  navigate,        // the device server's navigation vocabulary (devices.hpp)
+  handshake,       // a controller app registering with this server as its hub (devices.hpp)
+  handshake_bye,   // and unregistering
+  midi_learn,      // arms MIDI learn for a parameter (the host's MIDI input)
   transport_load,  // a score for the transport (transport.hpp)
   record_score_start,
-  record_score_stop  // the session written as a score
+  record_score_stop,  // the session written as a score
+  bind                // a surface's own address bound to nodes of the tree (bind.hpp)
 };
 
 enum class Access : std::uint8_t { read = 1, write = 2, read_write = 3 };
@@ -86,6 +87,11 @@ struct Node {
   std::uint8_t audio_param = 0;  // audio::VoiceParam, or audio::SourceParam (≥ 200)
   bool output_gain = false;      // the engine hears this value plus output.gain_db
   int part = 0;                  // ADM: the parameter (adm.hpp); navigation: the command (devices.hpp)
+  // a binding (bind.hpp): argument k mapped from bound_in onto bound_out[k] and applied to node targets[k]
+  std::vector<std::string> bound_to;
+  std::vector<int> targets;  // bound_to's nodes, found by the AddressSpace
+  std::pair<double, double> bound_in{0, 1};
+  std::vector<std::pair<double, double>> bound_out;
 };
 
 // A node's current value: numbers (written with value_types' tags) and the text of an 's'.
@@ -102,9 +108,11 @@ void append_value(Writer& w, const Node& n, const Value& v);
 class AddressSpace {
  public:
   AddressSpace() = default;
-  AddressSpace(std::vector<Node> nodes, std::uint32_t version);
+  AddressSpace(std::vector<Node> nodes, std::uint32_t version, std::vector<std::string> errors = {});
 
   [[nodiscard]] std::uint32_t version() const noexcept { return version_; }
+  // What the patch asked of the tree that it could not have (its [[osc.bind]] in error), where and why.
+  [[nodiscard]] const std::vector<std::string>& errors() const noexcept { return errors_; }
   [[nodiscard]] const std::vector<Node>& nodes() const noexcept { return nodes_; }
   [[nodiscard]] const Node& operator[](int i) const noexcept { return nodes_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] int size() const noexcept { return static_cast<int>(nodes_.size()); }
@@ -121,6 +129,7 @@ class AddressSpace {
   std::vector<Node> nodes_;
   std::unordered_map<std::string, int> index_;
   std::uint32_t version_ = 0;
+  std::vector<std::string> errors_;
 };
 
 // True when an address holds OSC pattern characters.
