@@ -127,6 +127,7 @@ int main(int argc, char** argv) {
   run->add_option("--record-score", run_options.record_score,
                   "write every accepted OSC message, at its sample, to this text score at the stop");
   run->add_flag("--quiet", run_options.quiet, "no status line");
+  run->add_flag("--verbose", run_options.verbose, "show the sound libraries' own diagnostics as the device opens");
   run->add_flag("--print-address-space", run_options.print_space, "print the patch's OSC address space and exit");
   run->add_option("--adm-out", run_options.adm_out,
                   "send every ADM-OSC object's /adm/obj/N/aed and /xyz to HOST:PORT each frame (docs/osc.md, ADM-OSC)");

@@ -3,6 +3,7 @@
 #include "run.hpp"
 
 #include "default_piece.hpp"
+#include "quiet_stderr.hpp"
 #include "spatialiser_option.hpp"
 
 #include <pthread.h>
@@ -335,13 +336,23 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
   const auto& po = session->scene().patch().output;
   const std::string device_name = o.device.empty() ? po.device : o.device;
   const std::string host_api = o.host_api.empty() ? po.host_api : o.host_api;
+  // the sound libraries' own diagnostics while the device opens (ALSA's and JACK's, some eighty lines on a
+  // machine without a sound card) kept aside and counted (quiet_stderr.hpp); --verbose shows them
+  const auto hidden_note = [&](long lines) {
+    if (lines > 0)
+      err << "versor run: audio: " << lines << " lines of the sound libraries' own diagnostics hidden (--verbose "
+          << "shows them)\n";
+  };
   if (o.audio == "device") {
+    QuietStderr quiet(!o.verbose);
     try {
       device = std::make_unique<audio::DeviceStream>(engine, device_name, host_api);
     } catch (const std::exception& e) {
+      hidden_note(quiet.restore());
       err << "versor run: audio: " << e.what() << "\n(use --audio none to run without sound hardware)\n";
       return 1;
     }
+    hidden_note(quiet.restore());
     recording.use(device->tap());
   } else {
     clocked = std::make_unique<ClockedAudio>(engine, recording, shared);

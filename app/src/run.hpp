@@ -34,6 +34,7 @@ struct RunOptions {
   std::string record;
   std::string record_score;          // every accepted message written to this text score at the stop
   bool quiet = false;                // no status line even on a terminal
+  bool verbose = false;              // the sound libraries' own diagnostics shown as they come
   bool print_space = false;          // print the address space (Markdown) and exit
   bool print_device_config = false;  // print the io description (JSON, osc/devices.hpp) and exit
   std::string web_root;              // the browser surface's folder (docs/browser.md); empty: the installed one

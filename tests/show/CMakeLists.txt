@@ -62,6 +62,11 @@ set_tests_properties(show.spatial show.bad_input PROPERTIES TIMEOUT 60)
 if(TARGET versor::audio)
   add_test(NAME show.devices COMMAND ${VERSOR_SYSTEM_PYTHON} ${here}/devices.py $<TARGET_FILE:versor>)
   set_tests_properties(show.devices PROPERTIES TIMEOUT 60)
+  if(TARGET versor::osc)  # versor run --audio device, as quiet
+    add_test(NAME show.run_device_quiet COMMAND ${VERSOR_SYSTEM_PYTHON} ${here}/run_device_quiet.py
+      $<TARGET_FILE:versor> ${here}/patches/side.toml)
+    set_tests_properties(show.run_device_quiet PROPERTIES TIMEOUT 60)
+  endif()
 endif()
 if(TARGET versor::osc)
   add_test(NAME show.run_default COMMAND ${VERSOR_SYSTEM_PYTHON} ${here}/run_default.py $<TARGET_FILE:versor> ${work})
