@@ -1,6 +1,10 @@
 // The render side (session.hpp).
 #include "versor/osc/session.hpp"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -111,6 +115,12 @@ void Session::refuse(const Command& c, Reason r, const std::string& detail) {
 
 void Session::swap(std::unique_ptr<vs::Scene> next) {
   vs::swap_in(scene_, std::move(next), *sound_, start_);
+#ifdef __GLIBC__
+  // the old Scene was built on a loader thread, so its memory went back to that thread's malloc arena,
+  // where it stays resident between the next Scene's chunks: give the free pages back (the soak's
+  // resident memory then stays flat across reloads; docs/osc.md, Soak)
+  malloc_trim(0);
+#endif
   shared_.reloads.fetch_add(1, std::memory_order_relaxed);
   rebuild_space();
   if (on_scene) on_scene(*scene_);

@@ -8,9 +8,12 @@
 #     address-space version.
 # The server is started as a process and stopped by SIGTERM (exit 0). The stream's targets are read
 # from the server's own OSCQuery tree (every writable voice and colour node, with its range), so any
-# patch will do.
+# patch will do; PATCH `default` runs `versor run` without one (the embedded default piece), and the
+# copy it watches ($TMPDIR/versor-<pid>/default.toml, TMPDIR our work folder) is the file rewritten.
+# Memory is reported as well as checked: VmRSS with its anonymous and file-backed parts (RssAnon, RssFile)
+# every 30 s, and their growth after the first minute when the run is longer than one.
 #
-#   /usr/bin/python3 soak.py VERSOR PATCH SECONDS [--audio none|jack] [--rate 1000] [--reload-every 30]
+#   /usr/bin/python3 soak.py VERSOR PATCH|default SECONDS [--audio none|jack] [--rate 1000] [--reload-every 30]
 #                     [--warmup S] [--allow-misses FRACTION] [--work DIR]
 import argparse, json, os, random, re, shutil, signal, subprocess, sys, tempfile, time, urllib.request
 
@@ -46,13 +49,18 @@ def check(cond, what):
 
 # The patch is copied with its folder (its includes and layouts), and the copy is the one edited for reloads.
 work = tempfile.mkdtemp(prefix="versor_soak_%d_" % os.getpid(), dir=a.work)
-src_dir = os.path.dirname(os.path.abspath(a.patch))
-shutil.copytree(src_dir, os.path.join(work, "patch"), ignore=shutil.ignore_patterns("figures", "*.wav", "*.png"))
-patch = os.path.join(work, "patch", os.path.basename(a.patch))
-with open(patch) as fh:
-    original = fh.read()
+embedded = a.patch == "default"
+patch, original = None, None
+if not embedded:
+    src_dir = os.path.dirname(os.path.abspath(a.patch))
+    shutil.copytree(src_dir, os.path.join(work, "patch"), ignore=shutil.ignore_patterns("figures", "*.wav", "*.png"))
+    patch = os.path.join(work, "patch", os.path.basename(a.patch))
+    with open(patch) as fh:
+        original = fh.read()
 
 jack_pid, jack_log, env = None, None, dict(os.environ)
+if embedded:
+    env["TMPDIR"] = work  # where the server writes the copy of the default piece it watches
 try:
     if a.audio == "jack":
         # a JACK server of our own on the dummy back-end: 48 kHz, periods of 256 (the patches' block size)
@@ -76,7 +84,8 @@ try:
         print("soak: jackd %s -d dummy (48 kHz, periods of 256), pid %d" % (rt, jack_pid.pid), flush=True)
 
     port = free_port()
-    args = [a.versor, "run", patch, "--headless", "--quiet", "--osc-port", str(port), "--oscquery-port", "0", "--no-mdns"]
+    args = [a.versor, "run"] + ([] if embedded else [patch])
+    args += ["--headless", "--quiet", "--osc-port", str(port), "--oscquery-port", "0", "--no-mdns"]
     args += ["--audio", "none"] if a.audio == "none" else ["--audio", "device", "--host-api", "JACK", "--device", "system"]
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:
@@ -86,6 +95,10 @@ try:
             print("FAILED: the server did not start: " + banner + proc.stderr.read())
             sys.exit(1)
         print("soak: " + banner.strip(), flush=True)
+        if embedded:  # the default piece's copy, written before the banner
+            patch = os.path.join(work, "versor-%d" % proc.pid, "default.toml")
+            with open(patch) as fh:
+                original = fh.read()
         query_port = int(re.search(r"OSCQuery on http\+ws [0-9.]+:([0-9]+)", banner).group(1))
 
         # the stream's targets: writable one-number nodes of the voices and the colours, with their ranges
@@ -128,12 +141,18 @@ try:
             raise AssertionError("no /status.reply within 5 s")
 
         def rss_kib():
+            return memory()[0]
+
+        def memory():
+            # VmRSS and its parts: anonymous (the heap, thread stacks) and file-backed (code and data pages
+            # of the executable and the libraries, touched for the first time)
             with open("/proc/%d/status" % proc.pid) as fh:
-                return int(re.search(r"VmRSS:\s+(\d+) kB", fh.read()).group(1))
+                text = fh.read()
+            return tuple(int(re.search(key + r":\s+(\d+) kB", text).group(1)) for key in ("VmRSS", "RssAnon", "RssFile"))
 
         rng = random.Random(1)
         start = time.monotonic()
-        next_reload, reloads, rss, baseline = a.reload_every, 0, [], None
+        next_reload, reloads, rss, baseline, parts = a.reload_every, 0, [], None, []
         first = status()
         next_sample, next_bad, version0 = 0.0, 1.0, first[11]
         misses = [(0.0, first[4], first[5])]
@@ -160,7 +179,8 @@ try:
                 os.replace(patch + ".new", patch)
                 next_reload += a.reload_every
             if t >= next_sample:
-                rss.append((t, rss_kib()))
+                parts.append((t,) + memory())
+                rss.append((t, parts[-1][1]))
                 now = status()
                 if now[4] != misses[-1][1] or now[5] != misses[-1][2]:
                     print("soak: %.1f s: %d deadline misses, %d xruns so far (last reload at %.1f s)"
@@ -172,7 +192,8 @@ try:
             client.recv(2)
         time.sleep(1.0)  # the last reload picked up (the watcher polls every 250 ms) and the last messages in
         final = status()
-        rss.append((time.monotonic() - start, rss_kib()))
+        parts.append((time.monotonic() - start,) + memory())
+        rss.append((parts[-1][0], parts[-1][1]))
         client.recv(100)
         while client.recv(0):
             pass
@@ -210,6 +231,13 @@ peak = max(r for t, r in rss if t >= warmup) if any(t >= warmup for t, _ in rss)
 print("soak: VmRSS %d KiB at the start, %d KiB after %.0f s (the baseline), at most %d KiB after it, %d KiB at the end"
       % (rss[0][1], baseline, warmup, peak, rss[-1][1]))
 print("soak: VmRSS (KiB) every 30 s: " + " ".join("%d" % r for t, r in rss if int(t) % 30 < 5))
+print("soak: RssAnon / RssFile (KiB) every 30 s: " + " ".join("%d/%d" % (p[2], p[3]) for p in parts if int(p[0]) % 30 < 5))
+after_minute = [p for p in parts if p[0] >= 60.0]
+if len(after_minute) >= 2:
+    at = after_minute[0]
+    top = [max(p[k] for p in after_minute) for k in (1, 2, 3)]
+    print("soak: after the first minute: VmRSS %d -> at most %d KiB (%+d KiB: anonymous %+d, file-backed %+d), %d KiB at "
+          "the end" % (at[1], top[0], top[0] - at[1], top[1] - at[2], top[2] - at[3], parts[-1][1]))
 check(code == 0, "SIGTERM: exit 0 (%r)" % code)
 # the stale ones are counted by the server (its /fail replies to us may be rate-limited: at most as many)
 check(len(final) >= 13 and final[12] >= stale,
