@@ -1,9 +1,10 @@
-# `versor run --spatialiser hoa3` over a stereo patch, as a process driven by python-liblo: the banner says
-# 16 channels ((3 + 1)² for 3rd-order AmbiX), /status.reply answers, a /patch/reload of the patch edited
-# on disk (its tone's pitch, and [output] spatialiser = "binaural") is swapped in with a new address-space
-# version and keeps the override — no "[output] ... changed" report, which the same reload does give
-# without --spatialiser (the check that the report is there to be missed) — and the --record file,
-# finalised at SIGTERM, has 16 channels (read by sox's soxi) with sound in W after the reload.
+# `versor run --spatialiser hoa3` over a stereo patch, as a process driven by liblo's oscsend and a
+# python-liblo client: the banner says 16 channels ((3 + 1)² for 3rd-order AmbiX), /status.reply answers,
+# oscsend's pitch is applied, a /patch/reload of the patch edited on disk (its tone's pitch, and [output]
+# spatialiser = "binaural") is swapped in with a new address-space version and keeps the override — no
+# "[output] ... changed" report, which the same reload does give without --spatialiser (the check that the
+# report is there to be missed) — and the --record file, finalised at SIGTERM, has 16 channels (read by
+# sox's soxi) with sound in W after the reload.
 #   /usr/bin/python3 run_spatialiser.py <versor> <side.toml> <work folder>
 import os, shutil, subprocess, sys, time
 
@@ -30,6 +31,12 @@ def session(*extra, record=None):
         c = Client(s.port)
         c.send("/status")
         before = c.wait_for("/status.reply")
+        # a real peer's message: the tone's pitch from liblo's oscsend, read back
+        subprocess.run(["oscsend", "localhost", str(s.port), "/voice/tone/frequency", "f", "1500"], check=True)
+        time.sleep(0.1)
+        c.send("/get", "/voice/tone/frequency")
+        got = c.wait_for("/get.reply")
+        check(abs(got[1] - 1500) < 1e-3, "oscsend's 1500 Hz applied (%g)" % got[1])
         time.sleep(0.5)
         open(patch + ".new", "w").write(edited)
         os.replace(patch + ".new", patch)
