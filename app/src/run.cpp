@@ -4,6 +4,8 @@
 
 #include "clocked_audio.hpp"
 #include "default_piece.hpp"
+#include "quiet_stderr.hpp"
+#include "spatialiser_option.hpp"
 
 #include <unistd.h>
 
@@ -146,16 +148,40 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
     err << "versor run: --audio is device or none, not '" << o.audio << "'\n";
     return 2;
   }
+  // --spatialiser over the patch's: checked here, then applied to every load of the session (reloads too)
+  scene::PatchAdjust adjust;
+  std::string adjust_error;  // the first load's (on this thread; reloads run on others)
+  std::atomic<bool> adjusted_once{false};
+  if (!o.spatialiser.empty()) {
+    auto choice = parse_spatialiser(o.spatialiser);
+    if (!choice) {
+      err << "versor run: --spatialiser must be " << spatialiser_words() << ", not '" << o.spatialiser << "'\n";
+      return 2;
+    }
+    if (const std::string why = resolve_spatialiser(*choice, o.patch); !why.empty()) {
+      err << "versor run: --spatialiser " << o.spatialiser << ": " << why << "\n";
+      return 1;
+    }
+    adjust = [choice = *choice, &adjust_error, &adjusted_once](scene::Patch& p) {
+      std::string why = apply_spatialiser(choice, p);
+      if (!adjusted_once.exchange(true)) adjust_error = std::move(why);
+    };
+  }
   osc::RenderQueue queue(1 << 15);
   osc::Outbox outbox;
   osc::Shared shared;
   std::unique_ptr<osc::Session> session;
   try {
-    session = std::make_unique<osc::Session>(osc::SessionOptions{.patch = o.patch}, queue, outbox, shared);
+    session = std::make_unique<osc::Session>(osc::SessionOptions{.patch = o.patch, .adjust = adjust}, queue, outbox,
+                                             shared);
   } catch (const std::exception& e) {
-    err << "versor run: " << o.patch << ": " << e.what() << "\n";
+    if (adjust_error.empty()) err << "versor run: " << o.patch << ": " << e.what() << "\n";
+  }
+  if (!adjust_error.empty()) {  // the patch cannot take it (its engine is not made)
+    err << "versor run: --spatialiser " << o.spatialiser << ": " << adjust_error << "\n";
     return 1;
   }
+  if (!session) return 1;
   if (o.print_space) {
     out << osc::markdown(*session->space(), session->scene());
     return 0;
@@ -255,13 +281,23 @@ int run_server(const RunOptions& options, std::ostream& out, std::ostream& err) 
   const auto& po = session->scene().patch().output;
   const std::string device_name = o.device.empty() ? po.device : o.device;
   const std::string host_api = o.host_api.empty() ? po.host_api : o.host_api;
+  // the sound libraries' own diagnostics while the device opens (ALSA's and JACK's, some eighty lines on a
+  // machine without a sound card) kept aside and counted (quiet_stderr.hpp); --verbose shows them
+  const auto hidden_note = [&](long lines) {
+    if (lines > 0)
+      err << "versor run: audio: " << lines << " lines of the sound libraries' own diagnostics hidden (--verbose "
+          << "shows them)\n";
+  };
   if (o.audio == "device") {
+    QuietStderr quiet(!o.verbose);
     try {
       device = std::make_unique<audio::DeviceStream>(engine, device_name, host_api);
     } catch (const std::exception& e) {
+      hidden_note(quiet.restore());
       err << "versor run: audio: " << e.what() << "\n(use --audio none to run without sound hardware)\n";
       return 1;
     }
+    hidden_note(quiet.restore());
     recording.use(device->tap());
   } else {
     clocked = std::make_unique<ClockedAudio>(

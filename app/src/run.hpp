@@ -25,6 +25,7 @@ struct RunOptions {
   bool headless = false;
   std::string audio = "device";  // or "none"
   std::string device, host_api;  // default: the patch's [output]
+  std::string spatialiser;       // over the patch's [output] spatialiser, at every reload too (spatialiser_option.hpp)
   int osc_port = 57130;
   int oscquery_port = 57131;  // HTTP and WebSocket (docs/osc.md, OSCQuery); 0: any free port
   bool no_mdns = false;
@@ -33,6 +34,7 @@ struct RunOptions {
   std::string record;
   std::string record_score;          // every accepted message written to this text score at the stop
   bool quiet = false;                // no status line even on a terminal
+  bool verbose = false;              // the sound libraries' own diagnostics shown as they come
   bool print_space = false;          // print the address space (Markdown) and exit
   bool print_device_config = false;  // print the io description (JSON, osc/devices.hpp) and exit
   std::vector<std::string> web_origins;  // pages served elsewhere that may open the WebSocket
