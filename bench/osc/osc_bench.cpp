@@ -47,7 +47,7 @@ struct Rig {
   }
   void drain() {
     Command c;
-    while (queue.try_pop(c)) benchmark::DoNotOptimize(c.v[0]);
+    while (queue.try_dequeue(c)) benchmark::DoNotOptimize(c.v[0]);
     versor::audio::Command a;
     while (session->engine().command_queue(1).try_dequeue(a)) benchmark::DoNotOptimize(a.value);
     dispatcher->pump(std::int64_t{1} << 60);  // timed ones: all due
@@ -131,7 +131,7 @@ struct Live {
       versor::audio::Command a;
       while (draining.load(std::memory_order_relaxed)) {
         bool any = false;
-        while (rig.queue.try_pop(c)) any = true;
+        while (rig.queue.try_dequeue(c)) any = true;
         while (rig.session->engine().command_queue(1).try_dequeue(a)) any = true;
         if (!any) std::this_thread::sleep_for(std::chrono::microseconds(200));
       }
@@ -265,7 +265,7 @@ void BM_UntimedLatency(benchmark::State& state) {
     drained.push_back(static_cast<double>(audio.started_at.load() - t0.time_since_epoch().count()) * 1e-9);
     state.SetIterationTime(s);
     Command c;
-    while (rig.queue.try_pop(c)) {
+    while (rig.queue.try_dequeue(c)) {
     }
   }
   std::sort(seen.begin(), seen.end());

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <versor/runtime/error.hpp>
 
-#include "versor/midi/detail/ring.hpp"
+#include <versor/audio/spsc_ring.hpp>
 
 namespace versor::midi {
 namespace {
@@ -52,7 +52,7 @@ struct MidiInput::Port {
   std::string name;
   std::string error;  // RtMidi's last error on this port
   Decoder decoder;
-  detail::Ring<Event> ring;
+  audio::SpscRing<Event> ring;
   // Written by the port's thread only; read by counts() from any.
   std::atomic<std::uint64_t> received{0}, dropped{0}, sysex{0}, realtime{0}, system{0}, truncated{0}, stray{0};
   std::unique_ptr<RtMidiIn> in;  // last: closed first, before the ring its callback fills
@@ -60,7 +60,7 @@ struct MidiInput::Port {
   // On RtMidi's thread: decode, queue, count; never blocks or allocates.
   void receive(std::span<const std::uint8_t> bytes) noexcept {
     decoder.decode(bytes, [this](const Event& e) {
-      if (!ring.try_push(e)) dropped.fetch_add(1, std::memory_order_relaxed);
+      if (!ring.try_enqueue(e)) dropped.fetch_add(1, std::memory_order_relaxed);
     });
     const DecoderCounts& c = decoder.counts();
     received.store(c.messages, std::memory_order_relaxed);
@@ -298,7 +298,7 @@ void MidiInput::apply(scene::Scene& scene) {
   for (auto& port : ports_) {
     Event e;
     // At most one ring's worth a frame: a flood cannot hold the render thread.
-    for (std::size_t n = port->ring.capacity(); n > 0 && port->ring.try_pop(e); --n) {
+    for (std::size_t n = port->ring.max_capacity(); n > 0 && port->ring.try_dequeue(e); --n) {
       if (learning_ >= 0) {
         Candidate& c = candidate_;
         if (!c.found && learnable(e)) {

@@ -391,7 +391,7 @@ bool Dispatcher::apply(const Node& n, const Message& m, std::int64_t at, Peer fr
     default:
       break;
   }
-  if (!render_.try_push(std::move(c))) {
+  if (!render_.try_enqueue(std::move(c))) {
     why = Reason::queue_full;
     detail = "the render thread's queue is full";
     return false;

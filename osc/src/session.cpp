@@ -173,7 +173,7 @@ void Session::poll_jobs() {
 void Session::frame(std::int64_t end) {
   poll_jobs();
   Command c;
-  while (queue_.try_pop(c)) held_.push_back(std::move(c));
+  while (queue_.try_dequeue(c)) held_.push_back(std::move(c));
   std::size_t kept = 0;
   for (std::size_t i = 0; i < held_.size(); ++i) {
     if (held_[i].time >= 0 && held_[i].time >= end) {

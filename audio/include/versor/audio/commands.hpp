@@ -1,9 +1,6 @@
 // Commands to the audio thread, each at an exact sample time, through wait-free single-producer/
-// single-consumer queues of our own (storage reserved up front; try_enqueue never allocates and fails
-// when full). One queue per producer thread (OSC, MIDI, the engine).
-// The queue is Lamport's ring: the producer owns `tail`, the consumer `head`, both counting up; slot
-// i % size holds the i-th command; full when tail − head = size, empty when equal. Each side keeps a
-// cached copy of the other's counter and reloads it (acquire) only when the cache says full/empty.
+// single-consumer queues (spsc_ring.hpp: storage reserved up front; try_enqueue never allocates and
+// fails when full). One queue per producer thread (OSC, MIDI, the engine).
 // No member depends on build flags (NDEBUG and the like), so a program built with other flags than
 // the library sees the same layout (docs/style.md: public headers expose no such type).
 //
@@ -12,11 +9,10 @@
 //   versor::audio::Command c;
 //   while (q.try_dequeue(c)) { /* audio thread */ }
 #pragma once
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <versor/audio/coords.hpp>
+#include <versor/audio/spsc_ring.hpp>
 #include <versor/audio/voice.hpp>
 
 namespace versor::audio {
@@ -81,65 +77,8 @@ struct Command {
   }
 };
 
-class CommandQueue {
- public:
-  // Room for at least `capacity` commands (the ring is the next power of two, at least 2).
-  explicit CommandQueue(std::size_t capacity) : size_(ring_size(capacity)), slots_(new Command[size_]) {}
-  CommandQueue(const CommandQueue&) = delete;
-  CommandQueue& operator=(const CommandQueue&) = delete;
-
-  // Producer: false (and nothing changed) when full.
-  [[nodiscard]] bool try_enqueue(const Command& c) noexcept {
-    const std::size_t t = tail_.load(std::memory_order_relaxed);
-    if (t - head_cache_ == size_) {
-      head_cache_ = head_.load(std::memory_order_acquire);
-      if (t - head_cache_ == size_) return false;
-    }
-    slots_[t & (size_ - 1)] = c;
-    tail_.store(t + 1, std::memory_order_release);
-    return true;
-  }
-  // Consumer: the oldest command, nullptr when empty; it stays queued until pop().
-  [[nodiscard]] const Command* peek() noexcept {
-    const std::size_t h = head_.load(std::memory_order_relaxed);
-    if (h == tail_cache_) {
-      tail_cache_ = tail_.load(std::memory_order_acquire);
-      if (h == tail_cache_) return nullptr;
-    }
-    return &slots_[h & (size_ - 1)];
-  }
-  // Consumer: drops the oldest command; false when empty.
-  bool pop() noexcept {
-    if (!peek()) return false;
-    head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
-    return true;
-  }
-  // Consumer: takes the oldest command into c; false when empty.
-  [[nodiscard]] bool try_dequeue(Command& c) noexcept {
-    const Command* p = peek();
-    if (!p) return false;
-    c = *p;
-    return pop();
-  }
-  // Either side: the number queued at some moment of the call.
-  [[nodiscard]] std::size_t size_approx() const noexcept {
-    return tail_.load(std::memory_order_acquire) - head_.load(std::memory_order_acquire);
-  }
-  [[nodiscard]] std::size_t max_capacity() const noexcept { return size_; }
-
- private:
-  [[nodiscard]] static std::size_t ring_size(std::size_t capacity) noexcept {
-    std::size_t n = 2;
-    while (n < capacity) n *= 2;
-    return n;
-  }
-  std::size_t size_;
-  std::unique_ptr<Command[]> slots_;
-  alignas(64) std::atomic<std::size_t> head_{0};  // written by the consumer
-  std::size_t tail_cache_ = 0;                    // the consumer's copy of tail_
-  alignas(64) std::atomic<std::size_t> tail_{0};  // written by the producer
-  std::size_t head_cache_ = 0;                    // the producer's copy of head_
-};
+// The engine's command queue: the control threads enqueue, the audio thread peeks, pops, dequeues.
+using CommandQueue = SpscRing<Command>;
 
 // The queue's size as the library was compiled: a program built with other flags can compare it with
 // its own sizeof(CommandQueue) (tests/audio/consumer_main.cpp does).

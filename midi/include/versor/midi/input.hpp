@@ -1,6 +1,6 @@
 // MIDI input (docs/midi.md): ports opened through RtMidi (ALSA sequencer or JACK), each delivering on its
 // own thread (RtMidi's callback) into a decoder (decoder.hpp) and a wait-free SPSC ring of events
-// (detail/ring.hpp: a full ring drops the event and counts it, never blocks); once a frame, on the render
+// (audio/spsc_ring.hpp: a full ring drops the event and counts it, never blocks); once a frame, on the render
 // thread and before Scene::step, apply() drains every ring and sends each event to the [[midi]]
 // bindings that take it (binding.hpp): value u → the binding's Transfer → the parameter, through its
 // smoother, s ← s + (1 − e^(−Δt/τ)) (y − s), Δt = 1/fps, stepped once a frame from the parameter's

@@ -3,9 +3,9 @@
 // state stream, as encoded packets for a peer (a client) or for every subscriber.
 //
 //     versor::osc::RenderQueue q(4096);
-//     q.try_push(versor::osc::Command{.kind = versor::osc::Action::param, .index = 3, .v = {440}});
+//     q.try_enqueue(versor::osc::Command{.kind = versor::osc::Action::param, .index = 3, .v = {440}});
 //     versor::osc::Command c;
-//     while (q.try_pop(c)) { /* render thread, between Scene steps */ }
+//     while (q.try_dequeue(c)) { /* render thread, between Scene steps */ }
 #pragma once
 
 #include <array>
@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <vector>
+#include <versor/audio/spsc_ring.hpp>
 
 #include "versor/osc/space.hpp"
 
@@ -43,21 +44,8 @@ struct Command {
   std::int64_t horizon = 0;  // /sync: the sample by which every audio command before it is applied
 };
 
-// A single-producer/single-consumer ring of Commands (Lamport's, as audio::CommandQueue): the OSC
-// thread pushes, the render thread pops; storage reserved up front.
-class RenderQueue {
- public:
-  explicit RenderQueue(std::size_t capacity);
-  [[nodiscard]] bool try_push(Command&& c);
-  [[nodiscard]] bool try_pop(Command& c);
-  [[nodiscard]] std::size_t size_approx() const noexcept;
-
- private:
-  std::size_t size_;
-  std::unique_ptr<Command[]> slots_;
-  alignas(64) std::atomic<std::size_t> head_{0};
-  alignas(64) std::atomic<std::size_t> tail_{0};
-};
+// The render thread's queue: the OSC thread enqueues, the render thread dequeues between Scene steps.
+using RenderQueue = audio::SpscRing<Command>;
 
 // Packets on their way out, from any thread to the OSC thread (which sends them): to one peer, or to
 // every subscriber of the state stream (peer −1).
