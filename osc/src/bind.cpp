@@ -11,12 +11,6 @@
 namespace versor::osc {
 namespace {
 
-std::string text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
 // [lo, hi] from a TOML array of two numbers, lo ≠ hi, both finite.
 bool pair_of(const toml::node* v, std::pair<double, double>& out) {
   const auto* a = v ? v->as_array() : nullptr;
@@ -129,8 +123,8 @@ BindResult add_bindings(std::vector<Node>& nodes, const scene::Patch& p) {
       if (!std::isfinite(a) || !std::isfinite(b))
         error(" out: " + n.address + " has no finite range: give its out = [lo, hi]");
       else if (a < lo || b > hi)
-        error(" out: [" + text(outs[j].first) + ", " + text(outs[j].second) + "] leaves " + n.address + "'s range [" +
-              text(lo) + ", " + text(hi) + "]");
+        error(" out: [" + number_text(outs[j].first) + ", " + number_text(outs[j].second) + "] leaves " + n.address +
+              "'s range [" + number_text(lo) + ", " + number_text(hi) + "]");
     }
     if (!ok) continue;
     Node n;
@@ -142,10 +136,10 @@ BindResult add_bindings(std::vector<Node>& nodes, const scene::Patch& p) {
     n.bound_to = to;  // AddressSpace resolves them to indices once the tree is sorted
     n.bound_in = in;
     n.bound_out = outs;
-    n.description = "bound (" + text(in.first) + " … " + text(in.second) + "):";
+    n.description = "bound (" + number_text(in.first) + " … " + number_text(in.second) + "):";
     for (std::size_t j = 0; j < targets.size(); ++j)
       n.description += (j ? ", " : " ") + nodes[static_cast<std::size_t>(targets[j])].address + " " +
-                       text(outs[j].first) + " … " + text(outs[j].second);
+                       number_text(outs[j].first) + " … " + number_text(outs[j].second);
     index.emplace(n.address, static_cast<int>(nodes.size()));
     nodes.push_back(std::move(n));
     ++out.added;

@@ -11,12 +11,6 @@
 namespace versor::osc {
 namespace {
 
-std::string number_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
 // Does argument a fit the signature's tag?
 bool fits(char tag, const Arg& a) {
   switch (tag) {

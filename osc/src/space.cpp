@@ -367,6 +367,12 @@ std::string markdown(const AddressSpace& space, const vs::Scene& scene) {
   return out;
 }
 
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
 void append_value(Writer& w, const Node& n, const Value& v) {
   std::size_t k = 0;
   for (char t : n.value_types) {

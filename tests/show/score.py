@@ -54,12 +54,4 @@ check(channels == 16 and score_channels == 16, "--score with --spatialiser hoa3:
 first = next((i for i in range(len(hoa_plain[0])) if hoa_plain[0][i] != hoa_quieter[0][i]), None)
 check(first is not None and round(0.5 * rate) <= first < round(0.5 * rate) + rate // 12,
       "hoa3 at 12 fps: W changes from the message's sample on, within a frame (first difference at %r)" % (first,))
-pictures = sorted(os.listdir(os.path.join(outs["quieter_hoa3"], "frames")))
-check(pictures == ["%06d.png" % k for k in range(12)], "--score with --fps 12: 12 pictures (%d)" % len(pictures))
-_, channels, hoa_plain = wav(os.path.join(outs["plain_hoa3"], "audio.wav"))
-_, score_channels, hoa_quieter = wav(os.path.join(outs["quieter_hoa3"], "audio.wav"))
-check(channels == 16 and score_channels == 16, "--score with --spatialiser hoa3: 16 channels (%d)" % score_channels)
-first = next((i for i in range(len(hoa_plain[0])) if hoa_plain[0][i] != hoa_quieter[0][i]), None)
-check(first is not None and round(0.5 * rate) <= first < round(0.5 * rate) + rate // 12,
-      "hoa3 at 12 fps: W changes from the message's sample on, within a frame (first difference at %r)" % (first,))
 shutil.rmtree(base, ignore_errors=True)

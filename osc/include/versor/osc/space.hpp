@@ -104,6 +104,8 @@ class Writer;
 // Appends the value to an OSC message by the node's value types: a string for 's', an integer (rounded)
 // for 'i', a boolean for 'T', a float otherwise; a missing number is 0. (/get.reply, LISTEN, the hub's listing.)
 void append_value(Writer& w, const Node& n, const Value& v);
+// A number as replies and messages write it: printf's %g (0.5, 440, 1e+06).
+[[nodiscard]] std::string number_text(double x);
 
 class AddressSpace {
  public:
