@@ -1,9 +1,11 @@
 // Benchmarks of the algebra engine: ns per operation of the specialised products and sandwiches, the
-// same through the reference model, one motor on a million points, and a five-joint chain.
+// same through the reference model, one motor on a million points (and the direct formula on the same
+// points), and a five-joint chain; shapes_bench.cpp adds the straight-line baselines in three shapes.
 //
 // Inputs are random values in arrays (not known at compile time), cycled through, so every
 // iteration does the full work. `--summary` prints a table of medians (of 5 repetitions) against the
-// engine's targets (per operation, and at least 100x the reference model), with the speed-up.
+// engine's targets (per operation, and at least 100x the reference model), with the speed-up, then
+// each hot product's ratio to its baseline (docs/algebra.md, "Speed against straight-line code").
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -19,6 +21,8 @@
 
 #include "../common/inputs.hpp"
 #include "../common/summary.hpp"
+#include "cga_inputs.hpp"
+#include "direct.hpp"
 #include "versor/ga/reference.hpp"
 
 namespace {
@@ -32,35 +36,9 @@ template <class X>
 std::vector<X> random_values(unsigned seed) {
   return versor::bench::random_values<X>(seed, kInputs);
 }
-std::vector<Pnt> random_points(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-10, 10);
-  std::vector<Pnt> v(kInputs);
-  for (auto& p : v) p = point(u(rng), u(rng), u(rng));
-  return v;
-}
-// Unit rotors and unit motors: rotation about a random axis, then a random translation.
-Rot unit_rotor(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  const Biv b(u(rng), u(rng), u(rng));
-  const double n = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-  const double half = 0.5 * (3 * u(rng));
-  const double s = std::sin(half) / n;
-  return Rot(std::cos(half), -s * b[0], -s * b[1], -s * b[2]);
-}
-std::vector<Rot> random_rotors(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<Rot> v(kInputs);
-  for (auto& r : v) r = unit_rotor(rng);
-  return v;
-}
-std::vector<Mot> random_motors(unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-5, 5);
-  std::vector<Mot> v(kInputs);
-  for (auto& m : v) m = Trs(1, -0.5 * u(rng), -0.5 * u(rng), -0.5 * u(rng)) * unit_rotor(rng);
-  return v;
-}
+std::vector<Pnt> random_points(unsigned seed) { return ga_bench::random_points(seed, kInputs); }
+std::vector<Rot> random_rotors(unsigned seed) { return ga_bench::random_rotors(seed, kInputs); }
+std::vector<Mot> random_motors(unsigned seed) { return ga_bench::random_motors(seed, kInputs); }
 template <class X>
 std::vector<ref::Multivector> to_reference(const std::vector<X>& xs) {
   std::vector<ref::Multivector> out;
@@ -178,6 +156,38 @@ void BM_MotorOnMillionPoints(benchmark::State& s) {
       static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The direct formula x ↦ Q x + d (direct.hpp) on the same points in the same two layouts.
+void BM_DirectOnMillionPoints(benchmark::State& s) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<double> x(kPoints), y(kPoints), z(kPoints);
+  for (std::size_t i = 0; i < kPoints; ++i) x[i] = u(rng), y[i] = u(rng), z[i] = u(rng);
+  const auto motors = random_motors(4);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    direct::Rigid(motors[k++ & kMask].c.data()).apply(x.data(), y.data(), z.data(), kPoints);
+    benchmark::ClobberMemory();
+  }
+  s.counters["ns_per_point"] = benchmark::Counter(
+      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_DirectOnMillionPointBlocks(benchmark::State& s) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<versor::ga::PointBlock<double>> blocks(kPoints / 8);
+  for (auto& b : blocks)
+    for (std::size_t l = 0; l < 8; ++l) b.x[l] = u(rng), b.y[l] = u(rng), b.z[l] = u(rng);
+  const auto motors = random_motors(4);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    const direct::Rigid map(motors[k++ & kMask].c.data());
+    for (auto& b : blocks) map.apply(b.x, b.y, b.z, 8);
+    benchmark::ClobberMemory();
+  }
+  s.counters["ns_per_point"] = benchmark::Counter(
+      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // --- five joint motors composed and applied to a point (the ga-benchmark kinematic chain) ------------
 // Joint i turns by angle a_i about its axis (alternately e3, e2, e2, e1, e3) at the end of its link
 // (a fixed translator): M = Π_i L_i R_i(a_i), then the end point is M p M̃.
@@ -240,6 +250,8 @@ VERSOR_BENCH(BM_MotorOnPoint);
 VERSOR_BENCH(BM_FiveJointChain);
 VERSOR_BENCH(BM_MotorOnMillionPoints)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_MotorOnMillionPointBlocks)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_DirectOnMillionPoints)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_DirectOnMillionPointBlocks)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_Reference_PntWedgePnt);
 VERSOR_BENCH(BM_Reference_PntWedgePntWedgePnt);
 VERSOR_BENCH(BM_Reference_ParMulPar);
@@ -248,6 +260,36 @@ VERSOR_BENCH(BM_Reference_RotMulRot);
 VERSOR_BENCH(BM_Reference_RotorOnVector);
 VERSOR_BENCH(BM_Reference_MotorOnPoint);
 VERSOR_BENCH(BM_Reference_FiveJointChain);
+
+// Each hot product against its straight-line scalar baseline (shapes_bench.cpp) in three shapes: the
+// ratio engine / baseline, target <= 1.0 (a ratio within 3 % is noise on this shared machine: "~"). CPU
+// time, not wall: other processes on the machine preempt a run, and CPU time leaves that out.
+void print_shapes(const versor::bench::Medians& rep) {
+  struct Row {
+    const char* label;
+    const char* name;
+  };
+  const Row rows[] = {{"Mot * Mot", "MotMulMot"},       {"Rot * Rot", "RotMulRot"},
+                      {"Par * Par", "ParMulPar"},       {"rotor on vector", "RotorOnVector"},
+                      {"motor on point", "MotorOnPoint"}};
+  std::printf("\nAgainst the straight-line scalar baseline (CPU ns per operation, medians; ratio = engine / baseline)\n");
+  std::printf("%-18s %-8s %9s %9s %7s %s\n", "operation", "shape", "engine", "baseline", "ratio", "");
+  auto line = [&](const char* label, const char* shape, double e, double b) {
+    const double ratio = e > 0 && b > 0 ? e / b : 0;
+    const char* verdict = ratio == 0 ? "no data" : ratio <= 1.0 ? "ok" : ratio <= 1.03 ? "~ (noise)" : "MISSED";
+    std::printf("%-18s %-8s %9.2f %9.2f %7.2f %s\n", label, shape, e, b, ratio, verdict);
+  };
+  for (const Row& r : rows)
+    for (const char* shape : {"Aligned", "Vector", "Chain"}) {
+      const std::string base = std::string("BM_") + r.name + "_" + shape;
+      line(r.label, shape, rep.cpu(base), rep.cpu(base + "Baseline"));
+    }
+  for (const char* shape : {"Aligned", "Vector", "Chain"}) {
+    const std::string base = std::string("BM_MotorOnPoint_") + shape;
+    line("motor on point", (std::string(shape) + "*").c_str(), rep.cpu(base), rep.cpu(base + "Direct"));
+  }
+  std::printf("(* against the direct formula M = T R written by hand, direct.hpp)\n");
+}
 
 void print_summary(const versor::bench::Medians& rep) {
   struct Row {
@@ -276,12 +318,19 @@ void print_summary(const versor::bench::Medians& rep) {
     const bool ok = (r.target_ns == 0 || ns <= r.target_ns) && speedup >= 100;
     std::printf("%-28s %12.2f %14.1f %9.0fx %10s %s\n", r.label, ns, rns, speedup, target, ok ? "ok" : "MISSED");
   }
-  if (const double ns = rep.counter("BM_MotorOnMillionPoints", "ns_per_point"); ns > 0)
-    std::printf("%-28s %12.3f %14s %10s %10s\n", "motor on 1e6 points, 3 arrays", ns, "", "", "(/pt)");
-  if (const double ns = rep.counter("BM_MotorOnMillionPointBlocks", "ns_per_point"); ns > 0)
-    std::printf("%-28s %12.3f %14s %10s %10s %s\n", "motor on 1e6 points, blocks", ns, "", "", "<= 1.2",
-                ns <= 1.2 ? "ok" : "MISSED");
+  const double arrays = rep.counter("BM_MotorOnMillionPoints", "ns_per_point");
+  const double blocks = rep.counter("BM_MotorOnMillionPointBlocks", "ns_per_point");
+  const double direct_arrays = rep.counter("BM_DirectOnMillionPoints", "ns_per_point");
+  const double direct_blocks = rep.counter("BM_DirectOnMillionPointBlocks", "ns_per_point");
+  if (arrays > 0)
+    std::printf("%-28s %12.3f %14s %10s %10s (direct formula %.3f: %.2fx)\n", "motor on 1e6 points, 3 arrays", arrays,
+                "", "", "(/pt)", direct_arrays, direct_arrays > 0 ? arrays / direct_arrays : 0);
+  if (blocks > 0)
+    std::printf("%-28s %12.3f %14s %10s %10s %s (direct formula %.3f: %.2fx)\n", "motor on 1e6 points, blocks", blocks,
+                "", "", "<= 0.65", blocks <= 0.65 ? "ok" : "MISSED", direct_blocks,
+                direct_blocks > 0 ? blocks / direct_blocks : 0);
   std::printf("(speed-up: reference model time / specialised time; target >= 100x)\n");
+  print_shapes(rep);
 }
 }  // namespace
 

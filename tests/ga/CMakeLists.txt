@@ -1,6 +1,6 @@
 # Tests of the algebra: each file one idea; reference_pairs_N split the all-pairs comparison.
 add_executable(ga_tests
-  cayley_test.cpp conformal_test.cpp result_types_test.cpp laws_test.cpp inverse_test.cpp
+  cayley_test.cpp conformal_test.cpp result_types_test.cpp layout_test.cpp laws_test.cpp inverse_test.cpp
   sandwich_test.cpp algebras_test.cpp reference_selftest.cpp
   reference_pairs_1.cpp reference_pairs_2.cpp reference_pairs_3.cpp reference_pairs_4.cpp
   reference_pairs_5.cpp reference_pairs_6.cpp reference_pairs_7.cpp)

@@ -6,7 +6,8 @@
 // For Euclidean positions in a conformal model (x, y, z arrays), each point is lifted to
 // up(x) = no + x + ½|x|² ni on the fly (the ½|x|² only when the map needs it), transformed, and
 // projected back by dividing by its weight (the no coefficient); for a motor the weight does not
-// depend on the point and its reciprocal is hoisted out of the loop.
+// depend on the point and its reciprocal is hoisted out of the loop, and a map with no ni column (a
+// motor, a rotor) runs as the direct formula x ↦ Q x + d.
 //
 //     transform_points(motor, xs, ys, zs, n);   // in place, n points (three arrays)
 //     transform_points(motor, blocks, n / 8);   // in place, blocks of 8 x, 8 y, 8 z (one stream)
@@ -88,6 +89,20 @@ struct PointMap {
       z[i] = oz;
     }
   }
+  // The same for a map of constant weight and no ni column (a motor, a rotor), written as the direct
+  // formula x ↦ Q x + d: each coordinate stored as soon as it is computed, so the compiler keeps the
+  // loaded inputs in registers rather than reloading them past the stores of the other arrays.
+  VERSOR_INLINE void apply_rigid(T* __restrict x, T* __restrict y, T* __restrict z, std::size_t n) const noexcept {
+    const T q00 = a[0][0], q01 = a[0][1], q02 = a[0][2], d0 = a[0][3];
+    const T q10 = a[1][0], q11 = a[1][1], q12 = a[1][2], d1 = a[1][3];
+    const T q20 = a[2][0], q21 = a[2][1], q22 = a[2][2], d2 = a[2][3];
+    for (std::size_t i = 0; i < n; ++i) {
+      const T px = x[i], py = y[i], pz = z[i];
+      x[i] = q00 * px + q01 * py + q02 * pz + d0;
+      y[i] = q10 * px + q11 * py + q12 * pz + d1;
+      z[i] = q20 * px + q21 * py + q22 * pz + d2;
+    }
+  }
 };
 
 // Apply the versor V (a unit versor of a 3D conformal model, e.g. a motor, dilator or boost) to n
@@ -95,7 +110,11 @@ struct PointMap {
 template <Multivector V>
 void transform_points(const V& v, typename V::value_type* __restrict x, typename V::value_type* __restrict y,
                       typename V::value_type* __restrict z, std::size_t n) noexcept {
-  PointMap<V>(v).apply(x, y, z, n);
+  const PointMap<V> map(v);
+  if constexpr (PointMap<V>::constant_weight && !PointMap<V>::needs_ni)
+    map.apply_rigid(x, y, z, n);
+  else
+    map.apply(x, y, z, n);
 }
 
 // Points stored as blocks of eight x, eight y and eight z (structure of arrays inside one stream).
@@ -109,8 +128,12 @@ struct alignas(64) PointBlock {
 template <Multivector V>
 void transform_points(const V& v, PointBlock<typename V::value_type>* __restrict blocks, std::size_t count) noexcept {
   const PointMap<V> map(v);
+  constexpr std::size_t lanes = PointBlock<typename V::value_type>::lanes;
   for (std::size_t b = 0; b < count; ++b)
-    map.apply(blocks[b].x, blocks[b].y, blocks[b].z, PointBlock<typename V::value_type>::lanes);
+    if constexpr (PointMap<V>::constant_weight && !PointMap<V>::needs_ni)
+      map.apply_rigid(blocks[b].x, blocks[b].y, blocks[b].z, lanes);
+    else
+      map.apply(blocks[b].x, blocks[b].y, blocks[b].z, lanes);
 }
 
 }  // namespace versor::ga

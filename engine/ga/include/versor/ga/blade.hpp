@@ -23,6 +23,9 @@
 
 // Forces inlining of the small straight-line functions the products expand to.
 #define VERSOR_INLINE [[gnu::always_inline]] inline
+// The same for the index-sequence lambdas inside them: without it GCC calls a large product's lambda
+// out of line, and its result goes through memory (a store-forwarding stall on every chained use).
+#define VERSOR_INLINE_LAMBDA __attribute__((always_inline))
 
 namespace versor::ga {
 

@@ -11,6 +11,10 @@
 //     Vec v(1, 2, 3);                 // 1 e1 + 2 e2 + 3 e3
 //     double y = v[1];                // 2
 //     MV<G3, set_of({0, 1, 2, 4})> w = v;   // widened: scalar part 0
+//
+// A value is aligned to the largest power of two (at most 64, a cache line) that divides its size, so
+// an array of values never splits one whose size is 16, 32 or 64 bytes across two lines (a Mot of
+// doubles is one line, a Rot half of one) and no type grows: sizeof(MV) is always n · sizeof(T).
 #pragma once
 
 #include <array>
@@ -23,8 +27,17 @@
 
 namespace versor::ga {
 
+namespace detail {
+// alignof of a value of n coefficients of `bytes` each: the lowest set bit of n · bytes, at most 64.
+[[nodiscard]] constexpr std::size_t natural_alignment(std::size_t n, std::size_t bytes) noexcept {
+  const std::size_t size = n * bytes;
+  const std::size_t low = size & (~size + 1);
+  return size == 0 ? bytes : low < 64 ? low : 64;
+}
+}  // namespace detail
+
 template <Algebra A, BladeSet S, class T = double>
-struct MV {
+struct alignas(detail::natural_alignment(static_cast<std::size_t>(set_size(S)), sizeof(T))) MV {
   static_assert(std::is_floating_point_v<T>, "versor: the scalar type of a multivector must be float or double");
   static_assert((S & ~A::all_blades) == 0, "versor: blade set has blades outside the algebra");
 

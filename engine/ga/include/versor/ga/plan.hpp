@@ -138,7 +138,7 @@ template <class Plan, std::size_t K, class T, std::size_t NA, std::size_t NB>
 [[nodiscard]] VERSOR_INLINE constexpr T plan_output(const std::array<T, NA>& a, const std::array<T, NB>& b) noexcept {
   constexpr int begin = Plan::tables.offsets[K];
   constexpr int count = Plan::tables.offsets[K + 1] - begin;
-  return [&]<std::size_t... t>(std::index_sequence<t...>) {
+  return [&]<std::size_t... t>(std::index_sequence<t...>) VERSOR_INLINE_LAMBDA {
     return (... + weighted<Plan, begin + static_cast<int>(t)>(a[Plan::tables.terms[begin + t].i] *
                                                               b[Plan::tables.terms[begin + t].j]));
   }
@@ -148,7 +148,7 @@ template <class Plan, std::size_t K, class T, std::size_t NA, std::size_t NB>
 template <class Plan, class T, std::size_t NA, std::size_t NB>
 [[nodiscard]] VERSOR_INLINE constexpr std::array<T, Plan::outputs> apply_plan(const std::array<T, NA>& a,
                                                                               const std::array<T, NB>& b) noexcept {
-  return [&]<std::size_t... K>(std::index_sequence<K...>) {
+  return [&]<std::size_t... K>(std::index_sequence<K...>) VERSOR_INLINE_LAMBDA {
     return std::array<T, Plan::outputs>{plan_output<Plan, K>(a, b)...};
   }
   (std::make_index_sequence<Plan::outputs>{});

@@ -174,7 +174,7 @@ struct VersorMap {
 
   // Out = M · in: one multiply-add per structurally non-zero entry.
   [[nodiscard]] VERSOR_INLINE constexpr Out operator()(const In& x) const noexcept {
-    return Out([&]<std::size_t... K>(std::index_sequence<K...>) {
+    return Out([&]<std::size_t... K>(std::index_sequence<K...>) VERSOR_INLINE_LAMBDA {
       return std::array<value_type, Out::size>{row<K>(x)...};
     }(std::make_index_sequence<Out::size>{}));
   }
@@ -187,7 +187,7 @@ struct VersorMap {
     if constexpr (count == 0) {
       return value_type(0);
     } else {
-      return [&]<std::size_t... e>(std::index_sequence<e...>) {
+      return [&]<std::size_t... e>(std::index_sequence<e...>) VERSOR_INLINE_LAMBDA {
         return (... + (m[begin + e] * x.c[Plan::tables.entry_j[begin + e]]));
       }
       (std::make_index_sequence<static_cast<std::size_t>(count)>{});
@@ -200,7 +200,7 @@ template <class Plan, std::size_t E, class T, std::size_t N>
 [[nodiscard]] VERSOR_INLINE constexpr T entry(const std::array<T, N>& p) noexcept {
   constexpr int begin = Plan::tables.entry_offsets[E];
   constexpr int count = Plan::tables.entry_offsets[E + 1] - begin;
-  return [&]<std::size_t... t>(std::index_sequence<t...>) {
+  return [&]<std::size_t... t>(std::index_sequence<t...>) VERSOR_INLINE_LAMBDA {
     return (... + weighted<Plan, begin + static_cast<int>(t)>(p[Plan::tables.terms[begin + t].pair]));
   }
   (std::make_index_sequence<static_cast<std::size_t>(count)>{});
@@ -209,11 +209,11 @@ template <class Plan, std::size_t E, class T, std::size_t N>
 template <class Plan, class V>
 [[nodiscard]] VERSOR_INLINE constexpr auto versor_matrix(const V& v) noexcept {
   using T = typename V::value_type;
-  const auto p = [&]<std::size_t... q>(std::index_sequence<q...>) {
+  const auto p = [&]<std::size_t... q>(std::index_sequence<q...>) VERSOR_INLINE_LAMBDA {
     return std::array<T, Plan::pairs>{(v.c[Plan::tables.pair_i[q]] * v.c[Plan::tables.pair_l[q]])...};
   }
   (std::make_index_sequence<Plan::pairs>{});
-  return [&]<std::size_t... e>(std::index_sequence<e...>) { return std::array<T, Plan::entries>{entry<Plan, e>(p)...}; }
+  return [&]<std::size_t... e>(std::index_sequence<e...>) VERSOR_INLINE_LAMBDA { return std::array<T, Plan::entries>{entry<Plan, e>(p)...}; }
   (std::make_index_sequence<Plan::entries>{});
 }
 // V X Ṽ restricted to the blades Keep, by whichever form costs fewer operations.
@@ -235,9 +235,11 @@ template <BladeSet Keep, Multivector V, Multivector X>
 // the translator T = M R̃ = 1 + τ_i e_i∧ni, τ = s t + t × β + q β (t, q the e_i∞ and e123∞ parts of M),
 // and the translation d = −2τ, a point or dual sphere P = w no + x + h ni goes to
 //     y = R x R̃ = x + 2s (x × β) + 2 ((x × β) × β)          (unit R: s² + |β|² = 1)
+//       = Q x,  Q e_j = (1 − 2|β|²) e_j + 2s (e_j × β) + 2 β_j β
 //     M P M̃ = w no + (y − 2wτ) + (h − 2 τ·y + 2w|τ|²) ni,
-// computed three lanes at a time where AVX is there: ~15 vector operations instead of the ~80 scalar ones of the
-// general fold (it assumes M M̃ = 1, as spin does).
+// computed four lanes at a time where AVX is there: the columns of Q and −2τ come from the motor
+// alone, so a point costs four broadcasts and four multiply-adds (y − 2wτ, lane 3 = w), which keeps a
+// chain of motions on one point short (it assumes M M̃ = 1, as spin does).
 template <Multivector X, Multivector V>
 inline constexpr bool is_motor_on_point =
     std::is_same_v<typename X::algebra, CGA>&& X::blade_set == cga_sets::Pnt&& V::blade_set == cga_sets::Mot;
@@ -247,19 +249,29 @@ template <Multivector X, Multivector V>
 [[nodiscard]] VERSOR_INLINE X motor_on_point(const X& p, const V& m) noexcept {
   using T = typename X::value_type;
   using L = lanes::L4<T>;
-  const T s = m.c[0], q = m.c[7], w = p.c[3], h = p.c[4];
+  const T s = m.c[0], q = m.c[7], h = p.c[4];
   const L rotor = lanes::load<L>(m.c.data());  // s b12 b13 b23
   const L beta = __builtin_shufflevector(rotor, rotor, 3, 2, 1, 0) * L{T(1), T(-1), T(1), T(0)};
   const L t = lanes::load<L>(m.c.data() + 4);  // t1 t2 t3 q
-  const L x = lanes::load<L>(p.c.data());      // x1 x2 x3 w
-  const L wx = lanes::cross3(x, beta);
-  const L y = x + (T(2) * s) * wx + T(2) * lanes::cross3(wx, beta);
-  const L tau = s * t + lanes::cross3(t, beta) + q * beta;
-  const L out = y - (T(2) * w) * tau;
+  const L tau = s * t + lanes::cross3(t, beta) + q * beta;  // lane 3: sq
+  // Q's columns (lane 3: 0) from v = (2sβ, 1 − 2|β|² = 2s² − 1): k e_j + 2s e_j × β is a signed
+  // shuffle of v and −2sβ
+  const T k = T(2) * s * s - T(1);
+  const L sb = (T(2) * s) * beta;                                     // lane 3: 0
+  const L v = __builtin_shufflevector(sb, L{k, k, k, k}, 0, 1, 2, 4);  // a blend, not an insert
+  const L nv = -sb;                                                    // lane 3 (−0) gives Q's zeros
+  const L two_beta = T(2) * beta;
+  const L q0 = two_beta[0] * beta + __builtin_shufflevector(v, nv, 3, 6, 1, 7);  // ( k, −2sβ₂,  2sβ₁, 0)
+  const L q1 = two_beta[1] * beta + __builtin_shufflevector(v, nv, 2, 3, 4, 7);  // ( 2sβ₂,  k, −2sβ₀, 0)
+  const L q2 = two_beta[2] * beta + __builtin_shufflevector(v, nv, 5, 0, 3, 7);  // (−2sβ₁, 2sβ₀,  k, 0)
+  const L ones{T(1), T(1), T(1), T(1)};
+  const L minus_two_tau = __builtin_shufflevector(T(-2) * tau, ones, 0, 1, 2, 4);  // lane 3: 1, the result's w
+  const L x = lanes::load<L>(p.c.data());  // x1 x2 x3 w
+  const L out = (x[0] * q0 + x[3] * minus_two_tau) + (x[1] * q1 + x[2] * q2);  // y − 2wτ, two levels deep
   X r;
-  __builtin_memcpy(r.c.data(), &out, 3 * sizeof(T));
-  r.c[3] = w;
-  r.c[4] = h - T(2) * lanes::dot3<T>(tau, y) + T(2) * w * lanes::dot3<T>(tau, tau);
+  lanes::store(r.c.data(), out);
+  // h − 2τ·y + 2w|τ|² = h − 2τ·(y − wτ), and y − wτ = out + wτ: one dot product
+  r.c[4] = h - T(2) * lanes::dot3<T>(tau, out + x[3] * tau);
   return r;
 }
 #else
