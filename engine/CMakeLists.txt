@@ -12,6 +12,12 @@ add_library(versor_ga_reference STATIC ga/src/reference.cpp)
 add_library(versor::ga_reference ALIAS versor_ga_reference)
 target_link_libraries(versor_ga_reference PUBLIC versor_ga)
 
+# The batch transform with its instruction set chosen at run time (versor/ga/batch_isa.hpp): one file,
+# its loop compiled for AVX-512, AVX2 and baseline x86-64 by target attributes.
+add_library(versor_ga_batch STATIC ga/src/batch_isa.cpp)
+add_library(versor::ga_batch ALIAS versor_ga_batch)
+target_link_libraries(versor_ga_batch PUBLIC versor_ga)
+
 # engine/geo: the garden of geometry (header-only).
 add_library(versor_geo INTERFACE)
 add_library(versor::geo ALIAS versor_geo)

@@ -9,5 +9,5 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/baselines.hpp
 
 add_executable(ga_bench ga_bench.cpp shapes_bench.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/baselines.hpp)
 target_include_directories(ga_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ga_bench PRIVATE versor::engine versor::ga_reference benchmark::benchmark)
+target_link_libraries(ga_bench PRIVATE versor::engine versor::ga_reference versor::ga_batch benchmark::benchmark)
 set_target_properties(ga_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

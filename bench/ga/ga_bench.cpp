@@ -23,6 +23,7 @@
 #include "../common/summary.hpp"
 #include "cga_inputs.hpp"
 #include "direct.hpp"
+#include "versor/ga/batch_isa.hpp"
 #include "versor/ga/reference.hpp"
 
 namespace {
@@ -188,6 +189,28 @@ void BM_DirectOnMillionPointBlocks(benchmark::State& s) {
       static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The run-time-dispatched batch transform (batch_isa.hpp) on each instruction-set path the CPU has
+// (its argument: 0 scalar, 1 avx2, 2 avx512), same points, same layout as BM_MotorOnMillionPoints.
+void BM_IsaOnMillionPoints(benchmark::State& s) {
+  const auto isa = static_cast<versor::ga::Isa>(s.range(0));
+  if (!versor::ga::isa_supported(isa)) {
+    s.SkipWithError("this CPU lacks the instruction set");
+    return;
+  }
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<double> x(kPoints), y(kPoints), z(kPoints);
+  for (std::size_t i = 0; i < kPoints; ++i) x[i] = u(rng), y[i] = u(rng), z[i] = u(rng);
+  const auto motors = random_motors(4);
+  std::size_t k = 0;
+  for (auto _ : s) {
+    versor::ga::transform_points_isa(isa, motors[k++ & kMask], x.data(), y.data(), z.data(), kPoints);
+    benchmark::ClobberMemory();
+  }
+  s.counters["ns_per_point"] = benchmark::Counter(
+      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // --- five joint motors composed and applied to a point (the ga-benchmark kinematic chain) ------------
 // Joint i turns by angle a_i about its axis (alternately e3, e2, e2, e1, e3) at the end of its link
 // (a fixed translator): M = Π_i L_i R_i(a_i), then the end point is M p M̃.
@@ -252,6 +275,9 @@ VERSOR_BENCH(BM_MotorOnMillionPoints)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_MotorOnMillionPointBlocks)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_DirectOnMillionPoints)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_DirectOnMillionPointBlocks)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_IsaOnMillionPoints)->Name("BM_IsaOnMillionPoints_scalar")->Arg(0)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_IsaOnMillionPoints)->Name("BM_IsaOnMillionPoints_avx2")->Arg(1)->Unit(benchmark::kMillisecond);
+VERSOR_BENCH(BM_IsaOnMillionPoints)->Name("BM_IsaOnMillionPoints_avx512")->Arg(2)->Unit(benchmark::kMillisecond);
 VERSOR_BENCH(BM_Reference_PntWedgePnt);
 VERSOR_BENCH(BM_Reference_PntWedgePntWedgePnt);
 VERSOR_BENCH(BM_Reference_ParMulPar);
@@ -329,6 +355,13 @@ void print_summary(const versor::bench::Medians& rep) {
     std::printf("%-28s %12.3f %14s %10s %10s %s (direct formula %.3f: %.2fx)\n", "motor on 1e6 points, blocks", blocks,
                 "", "", "<= 0.65", blocks <= 0.65 ? "ok" : "MISSED", direct_blocks,
                 direct_blocks > 0 ? blocks / direct_blocks : 0);
+  for (int isa = 0; isa < 3; ++isa)
+    if (const double ns = rep.counter(std::string("BM_IsaOnMillionPoints_") +
+                                          versor::ga::isa_name(static_cast<versor::ga::Isa>(isa)),
+                                      "ns_per_point");
+        ns > 0)
+      std::printf("%-28s %12.3f\n",
+                  (std::string("  ... dispatched, ") + versor::ga::isa_name(static_cast<versor::ga::Isa>(isa))).c_str(), ns);
   std::printf("(speed-up: reference model time / specialised time; target >= 100x)\n");
   print_shapes(rep);
 }

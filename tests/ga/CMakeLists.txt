@@ -1,13 +1,18 @@
 # Tests of the algebra: each file one idea; reference_pairs_N split the all-pairs comparison.
 add_executable(ga_tests
   cayley_test.cpp conformal_test.cpp result_types_test.cpp layout_test.cpp laws_test.cpp inverse_test.cpp
-  sandwich_test.cpp algebras_test.cpp reference_selftest.cpp
+  sandwich_test.cpp algebras_test.cpp reference_selftest.cpp batch_isa_test.cpp
   reference_pairs_1.cpp reference_pairs_2.cpp reference_pairs_3.cpp reference_pairs_4.cpp
   reference_pairs_5.cpp reference_pairs_6.cpp reference_pairs_7.cpp)
-target_link_libraries(ga_tests PRIVATE versor::engine versor::ga_reference GTest::gtest_main)
+target_link_libraries(ga_tests PRIVATE versor::engine versor::ga_reference versor::ga_batch GTest::gtest_main)
 # Correctness does not need -O3; -O1 keeps the many instantiations quick to build.
 target_compile_options(ga_tests PRIVATE -O1)
 gtest_discover_tests(ga_tests DISCOVERY_TIMEOUT 60)
+# VERSOR_ISA chooses the batch transform's path: the choice test once more with each forced path.
+foreach(isa scalar avx2)
+  add_test(NAME BatchIsa.ForcedBy_VERSOR_ISA_${isa} COMMAND ga_tests --gtest_filter=BatchIsa.EnvironmentChoosesThePath)
+  set_tests_properties(BatchIsa.ForcedBy_VERSOR_ISA_${isa} PROPERTIES ENVIRONMENT VERSOR_ISA=${isa})
+endforeach()
 
 add_executable(ga_debug_tests debug_checks_test.cpp)
 target_link_libraries(ga_debug_tests PRIVATE versor::engine GTest::gtest_main)
