@@ -10,7 +10,7 @@ find_package(Threads REQUIRED)
 
 # DSP units are header-only (one per header); the set-up heavy parts and the library glue are here.
 add_library(versor_audio STATIC
-  src/rt_guard.cpp src/engine.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
+  src/rt_guard.cpp src/engine.cpp src/engine_grouped.cpp src/voice_mix.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
   src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp
   src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp src/field.cpp)
 add_library(versor::audio ALIAS versor_audio)

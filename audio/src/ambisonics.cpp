@@ -11,31 +11,45 @@
 namespace versor::audio {
 namespace hoa {
 
+namespace {
+// The harmonics of degree ≤ Order at (x, y, z), put(acn, value): sn3d and the batch share this one formula.
+template <int Order, class Put>
+inline void sn3d_terms(float x, float yy, float z, Put put) noexcept {
+  put(0, 1.0f);
+  if constexpr (Order >= 1) {
+    put(1, yy);
+    put(2, z);
+    put(3, x);
+  }
+  if constexpr (Order >= 2) {
+    const float s3 = 1.7320508075688772f;
+    put(4, s3 * x * yy);
+    put(5, s3 * yy * z);
+    put(6, 0.5f * (3.0f * z * z - 1.0f));
+    put(7, s3 * x * z);
+    put(8, 0.5f * s3 * (x * x - yy * yy));
+  }
+  if constexpr (Order >= 3) {
+    const float a = 0.7905694150420949f;  // √(5/8)
+    const float b = 3.872983346207417f;   // √15
+    const float c = 0.6123724356957945f;  // √(3/8)
+    put(9, a * yy * (3.0f * x * x - yy * yy));
+    put(10, b * x * yy * z);
+    put(11, c * yy * (5.0f * z * z - 1.0f));
+    put(12, 0.5f * z * (5.0f * z * z - 3.0f));
+    put(13, c * x * (5.0f * z * z - 1.0f));
+    put(14, 0.5f * b * z * (x * x - yy * yy));
+    put(15, a * x * (x * x - 3.0f * yy * yy));
+  }
+}
+}  // namespace
+
 void sn3d(int order, const Vec& u, float* y) noexcept {
-  const float x = u[0], yy = u[1], z = u[2];
-  y[0] = 1.0f;
-  if (order < 1) return;
-  y[1] = yy;
-  y[2] = z;
-  y[3] = x;
-  if (order < 2) return;
-  const float s3 = 1.7320508075688772f;
-  y[4] = s3 * x * yy;
-  y[5] = s3 * yy * z;
-  y[6] = 0.5f * (3.0f * z * z - 1.0f);
-  y[7] = s3 * x * z;
-  y[8] = 0.5f * s3 * (x * x - yy * yy);
-  if (order < 3) return;
-  const float a = 0.7905694150420949f;  // √(5/8)
-  const float b = 3.872983346207417f;   // √15
-  const float c = 0.6123724356957945f;  // √(3/8)
-  y[9] = a * yy * (3.0f * x * x - yy * yy);
-  y[10] = b * x * yy * z;
-  y[11] = c * yy * (5.0f * z * z - 1.0f);
-  y[12] = 0.5f * z * (5.0f * z * z - 3.0f);
-  y[13] = c * x * (5.0f * z * z - 1.0f);
-  y[14] = 0.5f * b * z * (x * x - yy * yy);
-  y[15] = a * x * (x * x - 3.0f * yy * yy);
+  auto put = [y](int c, float v) { y[c] = v; };
+  if (order < 1) return sn3d_terms<0>(u[0], u[1], u[2], put);
+  if (order < 2) return sn3d_terms<1>(u[0], u[1], u[2], put);
+  if (order < 3) return sn3d_terms<2>(u[0], u[1], u[2], put);
+  sn3d_terms<3>(u[0], u[1], u[2], put);
 }
 
 float max_re_weight(int n, int order) noexcept {
@@ -135,14 +149,36 @@ std::vector<float> ambisonic_decoder_matrix(int order, const std::vector<Vec>& d
 
 AmbisonicEncoder::AmbisonicEncoder(int order) : order_(order) { check_order(order); }
 
-void AmbisonicEncoder::gains(const Vec& u, float spread, float* g, int&) const noexcept {
-  hoa::sn3d(order_, u, g);
-  if (spread > 0) {
-    const float w = 1.0f - std::min(spread, 1.0f);
-    float f = w;
-    for (int n = 1; n <= order_; ++n, f *= w)
-      for (int c = n * n; c < (n + 1) * (n + 1); ++c) g[c] *= f;
+namespace {
+// Degree n's factor (1 − min(s, 1))^n for spread s > 0 (1 otherwise), as gains() multiplies it in.
+template <int Order>
+void encode_batch(const float* ux, const float* uy, const float* uz, const float* spread, int count, float* g,
+                  int stride) noexcept {
+  for (int k = 0; k < count; ++k) {
+    const float s = spread[k];
+    const float w = 1.0f - (s < 1.0f ? s : 1.0f);
+    const bool spreading = s > 0;
+    const float f1 = spreading ? w : 1.0f, f2 = spreading ? w * w : 1.0f, f3 = spreading ? w * w * w : 1.0f;
+    hoa::sn3d_terms<Order>(ux[k], uy[k], uz[k], [&](int c, float v) {
+      const int n = c < 1 ? 0 : (c < 4 ? 1 : (c < 9 ? 2 : 3));
+      g[c * stride + k] = n == 0 ? v : v * (n == 1 ? f1 : (n == 2 ? f2 : f3));
+    });
   }
+}
+}  // namespace
+
+void AmbisonicEncoder::gains_batch(const float* ux, const float* uy, const float* uz, const float* spread, int*,
+                                   int count, float* g, int stride, float*) const noexcept {
+  if (order_ == 1) return encode_batch<1>(ux, uy, uz, spread, count, g, stride);
+  if (order_ == 2) return encode_batch<2>(ux, uy, uz, spread, count, g, stride);
+  encode_batch<3>(ux, uy, uz, spread, count, g, stride);
+}
+
+// One direction through the batch's loop: the same instructions, so the same bits as gains_batch
+// (compiled apart, GCC may fuse a different product of x² − y² into its multiply-add).
+void AmbisonicEncoder::gains(const Vec& u, float spread, float* g, int& hint) const noexcept {
+  const float x = u[0], y = u[1], z = u[2];
+  AmbisonicEncoder::gains_batch(&x, &y, &z, &spread, &hint, 1, g, 1, nullptr);
 }
 
 AmbisonicDecoder::AmbisonicDecoder(int order, const Layout& layout, Method method, bool max_re)

@@ -175,6 +175,13 @@ void BinauralRenderer::gains(const Vec& u, float spread, float* g, int& hint) co
   for (int k = 0; k < direct_count_; ++k) g[channels_ + k] = 0.0f;
 }
 
+void BinauralRenderer::gains_batch(const float* ux, const float* uy, const float* uz, const float* spread, int* hint,
+                                   int count, float* g, int stride, float* scratch) const noexcept {
+  AmbisonicEncoder::gains_batch(ux, uy, uz, spread, hint, count, g, stride, scratch);
+  for (int k = 0; k < direct_count_; ++k)
+    for (int v = 0; v < count; ++v) g[(channels_ + k) * stride + v] = 0.0f;
+}
+
 void BinauralRenderer::direct(int slot, const Vec& u, bool fresh) noexcept {
   if (slot < 0 || slot >= direct_count_) return;
   Slot& s = slots_[static_cast<std::size_t>(slot)];

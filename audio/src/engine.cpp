@@ -71,6 +71,13 @@ Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatiali
   bus_at_.resize(static_cast<std::size_t>(nb));
   for (int c = 0; c < nb; ++c) bus_[static_cast<std::size_t>(c)] = &bus_storage_[static_cast<std::size_t>(c * b)];
   mono_.assign(static_cast<std::size_t>(b), 0.0f);
+  stride_ = (config_.max_voices + 15) & ~15;
+  for (auto* a : {&ux_, &uy_, &uz_, &dist_, &tau_, &spread_}) a->assign(static_cast<std::size_t>(stride_), 0.0f);
+  hints_.assign(static_cast<std::size_t>(stride_), 0);
+  gains_all_.assign(static_cast<std::size_t>(stride_ * nb), 0.0f);
+  rows_.assign(static_cast<std::size_t>(group_ * b), 0.0f);
+  rows_g0_.assign(static_cast<std::size_t>(group_ * nb), 0.0f);
+  rows_dg_.assign(static_cast<std::size_t>(group_ * nb), 0.0f);
   delayed_.assign(static_cast<std::size_t>(b), 0.0f);
   for (int q = 0; q < config_.command_queues; ++q)
     queues_.push_back(std::make_unique<CommandQueue>(static_cast<std::size_t>(config_.command_queue_capacity)));
@@ -259,6 +266,7 @@ void Engine::retire(int k) noexcept {
 }
 
 void Engine::render(int offset, int n) noexcept {
+  if (config_.grouped_voices) return render_grouped(offset, n);
   const int nb = spatialiser_->bus_channels();
   for (int c = 0; c < nb; ++c) bus_at_[static_cast<std::size_t>(c)] = bus_[static_cast<std::size_t>(c)] + offset;
   // The segment's last sample: the gains and delay computed for it are reached exactly there (the

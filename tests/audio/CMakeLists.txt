@@ -4,7 +4,7 @@ add_executable(audio_tests
   alloc_hook.cpp
   dsp_test.cpp spatial_test.cpp engine_test.cpp layout_test.cpp binaural_test.cpp recorder_test.cpp
   directivity_test.cpp scsynth_test.cpp offline_test.cpp retarded_test.cpp fade_test.cpp files_test.cpp
-  field_test.cpp field_engine_test.cpp)
+  field_test.cpp field_engine_test.cpp grouped_test.cpp)
 # FFTW in double precision is the tests' own spectrum analyser (spectrum.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VERSOR_TEST_FFTW REQUIRED IMPORTED_TARGET fftw3)

@@ -38,6 +38,8 @@ class AmbisonicEncoder : public Spatialiser {
   explicit AmbisonicEncoder(int order);
   [[nodiscard]] int bus_channels() const noexcept override { return hoa::channels(order_); }
   void gains(const Vec& direction, float spread, float* g, int& hint) const noexcept override;
+  void gains_batch(const float* ux, const float* uy, const float* uz, const float* spread, int* hint, int count,
+                   float* g, int stride, float* scratch) const noexcept override;
   [[nodiscard]] ChannelLabels channel_labels() const override { return ambisonic_labels(order_); }  // AmbiX
   [[nodiscard]] int order() const noexcept { return order_; }
 

@@ -45,6 +45,8 @@ class BinauralRenderer final : public AmbisonicEncoder {
   [[nodiscard]] ChannelLabels channel_labels() const override { return stereo_labels(); }
   // The bed's gains (AmbiX), nothing on the direct channels.
   void gains(const Vec& direction, float spread, float* g, int& hint) const noexcept override;
+  void gains_batch(const float* ux, const float* uy, const float* uz, const float* spread, int* hint, int count,
+                   float* g, int stride, float* scratch) const noexcept override;
   [[nodiscard]] int direct_slots() const noexcept override { return direct_count_; }
   [[nodiscard]] int direct_channel(int slot) const noexcept override { return channels_ + slot; }
   [[nodiscard]] int direct_tail_blocks() const noexcept override { return direct_partitions_ + 2; }

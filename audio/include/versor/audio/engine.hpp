@@ -53,6 +53,10 @@ struct EngineConfig {
   float speed_of_sound = 343.0f;
   int command_queues = 2;
   int command_queue_capacity = 4096;
+  // The voice loop: grouped (geometry and gains for all voices at once, then groups of voices mixed
+  // with the bus in registers; engine_grouped.cpp) or per voice (one voice at a time, the reference
+  // the grouped loop is tested against). Both give the same bytes.
+  bool grouped_voices = true;
 };
 
 // Throws std::invalid_argument with one clear message for an unsupported rate or block size.
@@ -116,6 +120,8 @@ class Engine {
   void take_snapshot() noexcept;
   void apply(const Command& c) noexcept;
   void render(int offset, int n) noexcept;
+  void render_grouped(int offset, int n) noexcept;
+  void retire_grouped(int active_index) noexcept;  // retire() keeping the block's per-voice scratch in step
   void retire(int active_index) noexcept;
   void assign_direct(int frames) noexcept;
   void release_direct(Slot& s) noexcept;
@@ -131,6 +137,13 @@ class Engine {
   std::vector<float> gains_prev_, gains_next_;  // voices × bus, bus
   std::vector<float> bus_storage_, mono_, delayed_;
   std::vector<float*> bus_, bus_at_;
+  // The grouped loop's scratch, by active index (stride_ ≥ max_voices): the emission direction,
+  // distance and delay of each voice at the segment's end, its gains (channel-major, g[c·stride_ + k]),
+  // and a group's rendered blocks (group × block_size) with their ramps (group × bus, from, step).
+  static constexpr int group_ = 16;
+  int stride_ = 0;
+  std::vector<float> ux_, uy_, uz_, dist_, tau_, spread_, gains_all_, rows_, rows_g0_, rows_dg_;
+  std::vector<int> hints_;
   std::vector<std::unique_ptr<CommandQueue>> queues_;
   SnapshotChannel snapshots_;
   Meters meters_;

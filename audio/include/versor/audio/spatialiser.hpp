@@ -21,6 +21,18 @@ class Spatialiser {
   // g has bus_channels() entries; hint is per-voice state a spatialiser may keep (VBAP's last
   // triangle), 0 on a voice's first call.
   virtual void gains(const Vec& direction, float spread, float* g, int& hint) const noexcept = 0;
+  // The gains of `count` directions at once, channel-major: g[c·stride + k] for direction k = (ux, uy,
+  // uz)[k], each the value gains() gives for it (the engine's grouped voice loop asks once a block).
+  // scratch holds bus_channels() floats. Panners with a closed form override it with a loop across
+  // the directions that vectorises; the default asks gains() for each.
+  virtual void gains_batch(const float* ux, const float* uy, const float* uz, const float* spread, int* hint,
+                           int count, float* g, int stride, float* scratch) const noexcept {
+    const int nb = bus_channels();
+    for (int k = 0; k < count; ++k) {
+      gains(Vec(ux[k], uy[k], uz[k]), spread[k], scratch, hint[k]);
+      for (int c = 0; c < nb; ++c) g[c * stride + k] = scratch[c];
+    }
+  }
   // bus: bus_channels() planar buffers; out: output_channels(). May be the same pointers when the
   // counts agree and the spatialiser is a pure panner.
   // Direct paths (the binaural renderer's): a spatialiser may offer K slots, each a bus channel that

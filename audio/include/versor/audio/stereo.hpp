@@ -22,6 +22,18 @@ class StereoPanner final : public Spatialiser {
     g[0] = sin_turns(turns + 0.25f);  // cos θ (the polynomial sine: no libm call per voice-block)
     g[1] = sin_turns(turns);
   }
+  // The same formula across the directions (a loop the compiler vectorises).
+  void gains_batch(const float*, const float* uy, const float*, const float* spread, int*, int count, float* g,
+                   int stride, float*) const noexcept override {
+    float* __restrict gl = g;
+    float* __restrict gr = g + stride;
+    for (int k = 0; k < count; ++k) {
+      const float y = uy[k] < -1.0f ? -1.0f : (uy[k] > 1.0f ? 1.0f : uy[k]);
+      const float turns = 0.125f * (1.0f - (1.0f - spread[k]) * y);
+      gl[k] = sin_turns(turns + 0.25f);
+      gr[k] = sin_turns(turns);
+    }
+  }
 };
 
 }  // namespace versor::audio

@@ -1,0 +1,166 @@
+// The grouped voice loop: the per-voice loop's formulae (engine.cpp, Engine::render) in three passes,
+// so the per-block work of each voice is not one long chain of dependent divisions and square roots
+// between two loops over samples:
+//   1. the emission geometry of every voice (τ, d, u) into arrays, one short loop whose iterations
+//      overlap;
+//   2. every voice's gains in one call (Spatialiser::gains_batch, vectorised across voices), then
+//      the direct-slot share, the distance law and directivity;
+//   3. the signals, a group of voices at a time, into rows, mixed into the bus together
+//      (detail::mix_rows: the bus stays in registers across the group).
+// Same formulae, same order of additions into the bus: the same bytes as the per-voice loop.
+#include <cmath>
+#include <versor/audio/detail/voice_mix.hpp>
+#include <versor/audio/engine.hpp>
+
+namespace versor::audio {
+
+void Engine::retire_grouped(int k) noexcept {
+  const int last = active_count_ - 1;
+  if (k != last) {  // the last voice moves to k (retire): its scratch moves with it
+    const auto to = static_cast<std::size_t>(k), from = static_cast<std::size_t>(last);
+    tau_[to] = tau_[from];
+    dist_[to] = dist_[from];
+    const int nb = spatialiser_->bus_channels();
+    for (int c = 0; c < nb; ++c)
+      gains_all_[static_cast<std::size_t>(c * stride_) + to] = gains_all_[static_cast<std::size_t>(c * stride_) + from];
+  }
+  retire(k);
+}
+
+void Engine::render_grouped(int offset, int n) noexcept {
+  const int nb = spatialiser_->bus_channels();
+  for (int c = 0; c < nb; ++c) bus_at_[static_cast<std::size_t>(c)] = bus_[static_cast<std::size_t>(c)] + offset;
+  const std::int64_t t_last = now_ + offset + n - 1;
+  const float fs = config_.sample_rate, c_sound = config_.speed_of_sound, inv_n = 1.0f / static_cast<float>(n);
+  const float max_delay_s = max_delay_samples_ / fs;
+  const auto stride = static_cast<std::size_t>(stride_);
+  const int count = active_count_;
+  // 1. Geometry (the per-voice loop's formula: emission position p − v τ, c τ = |p − v τ|).
+  for (int k = 0; k < count; ++k) {
+    const Slot& s = slots_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k)])];
+    const Track& tr = tracks_[s.id];
+    Vec p = tr.at(t_last);
+    float tau = 0;
+    if (config_.propagation_delay) {
+      const float d_now = norm(p);
+      const Vec u_now = d_now > 1e-6f ? (1.0f / d_now) * p : Vec(1, 0, 0);
+      const float uv = dot(u_now, tr.velocity);
+      const float root = std::sqrt(std::max(uv * uv + c_sound * c_sound - dot(tr.velocity, tr.velocity), 0.0f));
+      const float seconds = std::min(d_now / std::max(uv + root, 0.5f * c_sound), max_delay_s);
+      p = p - seconds * tr.velocity;
+      tau = seconds * fs;
+    }
+    const float d = norm(p);
+    const Vec u = d > 1e-6f ? (1.0f / d) * p : Vec(1, 0, 0);
+    const auto i = static_cast<std::size_t>(k);
+    ux_[i] = u[0], uy_[i] = u[1], uz_[i] = u[2];
+    dist_[i] = d, tau_[i] = tau, spread_[i] = s.spread, hints_[i] = s.hint;
+  }
+  // 2. Gains.
+  float* g = gains_all_.data();
+  spatialiser_->gains_batch(ux_.data(), uy_.data(), uz_.data(), spread_.data(), hints_.data(), count, g, stride_,
+                            gains_next_.data());
+  for (int k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    Slot& s = slots_[static_cast<std::size_t>(active_[i])];
+    const Vec u(ux_[i], uy_[i], uz_[i]);
+    float* gk = g + i;
+    if (s.direct >= 0) {  // on its direct slot's channel (the spatialiser told where), λ of it
+      const float mix = s.direct_mix;
+      if (mix < 1.0f) {
+        for (int c = 0; c < nb; ++c) gk[static_cast<std::size_t>(c) * stride] *= 1.0f - mix;
+        s.hint = hints_[i];
+      } else {  // the per-voice loop does not ask for the bed's gains here (nor moves the hint)
+        for (int c = 0; c < nb; ++c) gk[static_cast<std::size_t>(c) * stride] = 0.0f;
+      }
+      gk[static_cast<std::size_t>(spatialiser_->direct_channel(s.direct)) * stride] = mix;
+      spatialiser_->direct(s.direct, u, s.direct_fresh);
+      s.direct_fresh = false;
+    } else {
+      s.hint = hints_[i];
+    }
+    float att = config_.distance.gain(dist_[i]);
+    if (s.directivity != 0.0f) {  // cos θ between the forward axis and the way to the listener (−u)
+      const Track& tr = tracks_[s.id];
+      const Turn& turn = turns_[s.id];
+      const Rot r = rotor_lerp(turn.from, turn.to, tr.fraction(t_last));
+      att *= directivity_gain(s.directivity, -dot(engine_to_adm(forward_axis(r)), u));
+    }
+    for (int c = 0; c < nb; ++c) gk[static_cast<std::size_t>(c) * stride] *= att;
+  }
+  // 3. Signals, a group at a time, and the mix.
+  const int b = config_.block_size;
+  float* mono = mono_.data();
+  int rows = 0;
+  auto flush = [&] {
+    detail::mix_rows(bus_at_.data(), nb, rows_.data(), b, rows, rows_g0_.data(), rows_dg_.data(), n);
+    rows = 0;
+  };
+  for (int k = 0; k < active_count_;) {
+    const auto i = static_cast<std::size_t>(k);
+    const int v = active_[i];
+    Slot& s = slots_[static_cast<std::size_t>(v)];
+    Voice& voice = pool_[v];
+    if (config_.propagation_delay && k + 3 < active_count_) {  // three voices ahead
+      const Slot& ahead = slots_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k + 3)])];
+      if (!ahead.retarded) ahead.delay.prefetch(ahead.tau, n);
+    }
+    const float tau = tau_[i];
+    float* gp = &gains_prev_[static_cast<std::size_t>(v * nb)];
+    if (s.fresh) {
+      for (int c = 0; c < nb; ++c) gp[c] = g[static_cast<std::size_t>(c) * stride + i];
+      s.tau = tau;
+      s.fresh = false;
+    }
+    float* row = &rows_[static_cast<std::size_t>(rows * b)];
+    if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
+      EmittedBlock blk;
+      blk.start = now_ + offset;
+      blk.length = n;
+      if (!voice.active() || !voice.describe(n, blk.phase, blk.inc0, blk.dinc, blk.amp0, blk.damp, blk.fade0, blk.dfade,
+                                             blk.fade_end, blk.fade_left))
+        s.tail -= n;
+      s.emitted.push(blk);
+      s.emitted.render(row, now_ + offset, n, s.tau, tau);
+    } else {
+      float* to = config_.propagation_delay ? mono : row;
+      if (voice.active()) {
+        voice.process_block(to, n);
+      } else {
+        for (int j = 0; j < n; ++j) to[j] = 0.0f;
+        s.tail -= n;
+      }
+      if (config_.propagation_delay) s.delay.process_block(mono, row, n, s.tau, tau);
+    }
+    int bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf (an OR reduction vectorises)
+    for (int j = 0; j < n; ++j) bad |= !(row[j] - row[j] == 0.0f);
+    if (bad) {  // a voice gone NaN/inf: muted, counted, never mixed
+      meters_.muted();
+      retire_grouped(k);
+      continue;
+    }
+    if (s.air) {
+      const float a = air_absorption_coeff(dist_[i], fs);
+      float y = s.air_state;
+      for (int j = 0; j < n; ++j) row[j] = y += a * (row[j] - y);
+      s.air_state = y;
+    }
+    float* r0 = &rows_g0_[static_cast<std::size_t>(rows * nb)];
+    float* rd = &rows_dg_[static_cast<std::size_t>(rows * nb)];
+    for (int c = 0; c < nb; ++c) {
+      const float gn = g[static_cast<std::size_t>(c) * stride + i], g0 = gp[c], dg = (gn - g0) * inv_n;
+      r0[c] = g0, rd[c] = dg;
+      if (!(g0 == 0.0f && dg == 0.0f)) gp[c] = gn;
+    }
+    s.tau = tau;
+    if (++rows == group_) flush();
+    if (!voice.active() && s.tail <= 0) {
+      retire_grouped(k);
+      continue;
+    }
+    ++k;
+  }
+  if (rows > 0) flush();
+}
+
+}  // namespace versor::audio

@@ -1,0 +1,69 @@
+// The grouped mix (detail/voice_mix.hpp) with GCC's vector types: one register per W samples, U
+// registers of bus at a time, so each bus sample is loaded and stored once per group, not per voice.
+#include <cstring>
+#include <versor/audio/detail/voice_mix.hpp>
+
+namespace versor::audio::detail {
+namespace {
+#if defined(__AVX512F__)
+constexpr int W = 16, U = 8;  // 32 registers: 8 of bus, 8 of sample index
+#elif defined(__AVX__)
+constexpr int W = 8, U = 4;  // 16 registers
+#else
+constexpr int W = 4, U = 4;
+#endif
+using vf = float __attribute__((vector_size(W * sizeof(float))));
+
+inline vf load(const float* p) noexcept {
+  vf v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, vf v) noexcept { std::memcpy(p, &v, sizeof v); }
+}  // namespace
+
+void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int rows, const float* g0, const float* dg,
+              int n) noexcept {
+  vf lane1;  // 1, 2, …, W: the sample index + 1 of each lane
+  for (int l = 0; l < W; ++l) lane1[l] = static_cast<float>(l + 1);
+  for (int c = 0; c < nb; ++c) {
+    float* o = bus[c];
+    int i0 = 0;
+    for (; i0 + U * W <= n; i0 += U * W) {
+      vf acc[U], fi[U];
+      for (int j = 0; j < U; ++j) {
+        acc[j] = load(o + i0 + j * W);
+        fi[j] = lane1 + static_cast<float>(i0 + j * W);
+      }
+      for (int r = 0; r < rows; ++r) {
+        const float a = g0[r * nb + c], b = dg[r * nb + c];
+        if (a == 0.0f && b == 0.0f) continue;
+        const float* s = sig + r * sig_stride + i0;
+        for (int j = 0; j < U; ++j) acc[j] += load(s + j * W) * (a + b * fi[j]);
+      }
+      for (int j = 0; j < U; ++j) store(o + i0 + j * W, acc[j]);
+    }
+    for (; i0 + W <= n; i0 += W) {
+      vf acc = load(o + i0);
+      const vf fi = lane1 + static_cast<float>(i0);
+      for (int r = 0; r < rows; ++r) {
+        const float a = g0[r * nb + c], b = dg[r * nb + c];
+        if (a == 0.0f && b == 0.0f) continue;
+        acc += load(sig + r * sig_stride + i0) * (a + b * fi);
+      }
+      store(o + i0, acc);
+    }
+    for (; i0 < n; ++i0) {
+      float acc = o[i0];
+      const float fi = static_cast<float>(i0 + 1);
+      for (int r = 0; r < rows; ++r) {
+        const float a = g0[r * nb + c], b = dg[r * nb + c];
+        if (a == 0.0f && b == 0.0f) continue;
+        acc += sig[r * sig_stride + i0] * (a + b * fi);
+      }
+      o[i0] = acc;
+    }
+  }
+}
+
+}  // namespace versor::audio::detail
