@@ -8,14 +8,17 @@
 #include <versor/audio/detail/sphere.hpp>
 #include <versor/audio/gain.hpp>
 
+#include "simd.hpp"
+
 namespace versor::audio {
 namespace hoa {
 
 namespace {
-// The harmonics of degree ≤ Order at (x, y, z), put(acn, value): sn3d and the batch share this one formula.
-template <int Order, class Put>
-inline void sn3d_terms(float x, float yy, float z, Put put) noexcept {
-  put(0, 1.0f);
+// The harmonics of degree ≤ Order at (x, y, z), put(acn, value), for one direction (T float) or a
+// vector of them (simd::vf): sn3d and the batch share this one formula.
+template <int Order, class T, class Put>
+inline void sn3d_terms(T x, T yy, T z, Put put) noexcept {
+  put(0, T{} + 1.0f);
   if constexpr (Order >= 1) {
     put(1, yy);
     put(2, z);
@@ -46,10 +49,11 @@ inline void sn3d_terms(float x, float yy, float z, Put put) noexcept {
 
 void sn3d(int order, const Vec& u, float* y) noexcept {
   auto put = [y](int c, float v) { y[c] = v; };
-  if (order < 1) return sn3d_terms<0>(u[0], u[1], u[2], put);
-  if (order < 2) return sn3d_terms<1>(u[0], u[1], u[2], put);
-  if (order < 3) return sn3d_terms<2>(u[0], u[1], u[2], put);
-  sn3d_terms<3>(u[0], u[1], u[2], put);
+  const float x = u[0], yy = u[1], z = u[2];
+  if (order < 1) return sn3d_terms<0>(x, yy, z, put);
+  if (order < 2) return sn3d_terms<1>(x, yy, z, put);
+  if (order < 3) return sn3d_terms<2>(x, yy, z, put);
+  sn3d_terms<3>(x, yy, z, put);
 }
 
 float max_re_weight(int n, int order) noexcept {
@@ -150,20 +154,33 @@ std::vector<float> ambisonic_decoder_matrix(int order, const std::vector<Vec>& d
 AmbisonicEncoder::AmbisonicEncoder(int order) : order_(order) { check_order(order); }
 
 namespace {
-// Degree n's factor (1 − min(s, 1))^n for spread s > 0 (1 otherwise), as gains() multiplies it in.
+// Degree n's factor (1 − min(s, 1))^n for spread s > 0 (1 otherwise), as gains() multiplies it in;
+// for one direction (T float) or a vector of them.
+template <int Order, class T>
+inline void encode(T x, T y, T z, T s, float* g, int stride) noexcept {
+  const T w = 1.0f - (s < 1.0f ? s : T{} + 1.0f);
+  const auto spreading = s > 0.0f;
+  const T one = T{} + 1.0f;
+  const T f1 = spreading ? w : one, f2 = spreading ? w * w : one, f3 = spreading ? w * w * w : one;
+  hoa::sn3d_terms<Order>(x, y, z, [&](int c, T v) {
+    const int n = c < 1 ? 0 : (c < 4 ? 1 : (c < 9 ? 2 : 3));
+    const T out = n == 0 ? v : v * (n == 1 ? f1 : (n == 2 ? f2 : f3));
+    if constexpr (sizeof(T) == sizeof(float))
+      g[c * stride] = out;
+    else
+      simd::store(g + c * stride, out);
+  });
+}
+
 template <int Order>
 void encode_batch(const float* ux, const float* uy, const float* uz, const float* spread, int count, float* g,
                   int stride) noexcept {
-  for (int k = 0; k < count; ++k) {
-    const float s = spread[k];
-    const float w = 1.0f - (s < 1.0f ? s : 1.0f);
-    const bool spreading = s > 0;
-    const float f1 = spreading ? w : 1.0f, f2 = spreading ? w * w : 1.0f, f3 = spreading ? w * w * w : 1.0f;
-    hoa::sn3d_terms<Order>(ux[k], uy[k], uz[k], [&](int c, float v) {
-      const int n = c < 1 ? 0 : (c < 4 ? 1 : (c < 9 ? 2 : 3));
-      g[c * stride + k] = n == 0 ? v : v * (n == 1 ? f1 : (n == 2 ? f2 : f3));
-    });
-  }
+  constexpr int w = simd::width;
+  int k = 0;
+  for (; k + w <= count; k += w)
+    encode<Order, simd::vf>(simd::load(ux + k), simd::load(uy + k), simd::load(uz + k), simd::load(spread + k), g + k,
+                            stride);
+  for (; k < count; ++k) encode<Order, float>(ux[k], uy[k], uz[k], spread[k], g + k, stride);
 }
 }  // namespace
 

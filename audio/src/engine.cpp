@@ -71,7 +71,7 @@ Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatiali
   bus_at_.resize(static_cast<std::size_t>(nb));
   for (int c = 0; c < nb; ++c) bus_[static_cast<std::size_t>(c)] = &bus_storage_[static_cast<std::size_t>(c * b)];
   mono_.assign(static_cast<std::size_t>(b), 0.0f);
-  stride_ = (config_.max_voices + 15) & ~15;
+  stride_ = ((config_.max_voices + 15) & ~15) + 16;  // + one cache line: no power-of-two stride between channels (4K aliasing)
   for (auto* a : {&ux_, &uy_, &uz_, &dist_, &tau_, &spread_}) a->assign(static_cast<std::size_t>(stride_), 0.0f);
   hints_.assign(static_cast<std::size_t>(stride_), 0);
   gains_all_.assign(static_cast<std::size_t>(stride_ * nb), 0.0f);

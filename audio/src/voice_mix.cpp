@@ -1,25 +1,14 @@
 // The grouped mix (detail/voice_mix.hpp) with GCC's vector types: one register per W samples, U
 // registers of bus at a time, so each bus sample is loaded and stored once per group, not per voice.
-#include <cstring>
 #include <versor/audio/detail/voice_mix.hpp>
+
+#include "simd.hpp"
 
 namespace versor::audio::detail {
 namespace {
-#if defined(__AVX512F__)
-constexpr int W = 16, U = 8;  // 32 registers: 8 of bus, 8 of sample index
-#elif defined(__AVX__)
-constexpr int W = 8, U = 4;  // 16 registers
-#else
-constexpr int W = 4, U = 4;
-#endif
-using vf = float __attribute__((vector_size(W * sizeof(float))));
-
-inline vf load(const float* p) noexcept {
-  vf v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store(float* p, vf v) noexcept { std::memcpy(p, &v, sizeof v); }
+using simd::load, simd::store, simd::vf;
+constexpr int W = simd::width;
+constexpr int U = W == 16 ? 8 : 4;  // registers of bus at a time: 8 of 32 (AVX-512), 4 of 16
 }  // namespace
 
 void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int rows, const float* g0, const float* dg,
