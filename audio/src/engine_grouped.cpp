@@ -113,6 +113,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
       s.fresh = false;
     }
     float* row = &rows_[static_cast<std::size_t>(rows * b)];
+    bool finite = true;
     if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
       EmittedBlock blk;
       blk.start = now_ + offset;
@@ -121,7 +122,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
                                              blk.fade_end, blk.fade_left))
         s.tail -= n;
       s.emitted.push(blk);
-      s.emitted.render(row, now_ + offset, n, s.tau, tau);
+      finite = s.emitted.render(row, now_ + offset, n, s.tau, tau);  // checked as it renders
     } else {
       float* to = config_.propagation_delay ? mono : row;
       if (voice.active()) {
@@ -131,10 +132,11 @@ void Engine::render_grouped(int offset, int n) noexcept {
         s.tail -= n;
       }
       if (config_.propagation_delay) s.delay.process_block(mono, row, n, s.tau, tau);
+      int bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf (an OR reduction vectorises)
+      for (int j = 0; j < n; ++j) bad |= !(row[j] - row[j] == 0.0f);
+      finite = bad == 0;
     }
-    int bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf (an OR reduction vectorises)
-    for (int j = 0; j < n; ++j) bad |= !(row[j] - row[j] == 0.0f);
-    if (bad) {  // a voice gone NaN/inf: muted, counted, never mixed
+    if (!finite) {  // a voice gone NaN/inf: muted, counted, never mixed
       meters_.muted();
       retire_grouped(k);
       continue;

@@ -43,13 +43,14 @@ class EmissionHistory {
     last_back_ = 0;
   }
   void push(const EmittedBlock& b) noexcept {
-    newest_ = (newest_ + 1) % static_cast<int>(records_.size());
+    newest_ = newest_ + 1 == static_cast<int>(records_.size()) ? 0 : newest_ + 1;
     records_[static_cast<std::size_t>(newest_)] = b;
     count_ = std::min(count_ + 1, static_cast<int>(records_.size()));
   }
   // out[i] = the emission at t - τ_i, t = now + i, τ_i = τ0 + (τ1 - τ0)(i+1)/n; silence before the
   // first pushed block (and past the newest, which cannot happen for τ ≥ 0 after a push for [now, now+n)).
-  void render(float* __restrict out, std::int64_t now, int n, float tau0, float tau1) const noexcept {
+  // True when every sample written is finite (checked as they are made, not in another pass).
+  bool render(float* __restrict out, std::int64_t now, int n, float tau0, float tau1) const noexcept {
     tau0 = std::clamp(tau0, 0.0f, max_delay_);
     tau1 = std::clamp(tau1, 0.0f, max_delay_);
     tau1 = std::clamp(tau1, tau0 - 0.9f * static_cast<float>(n), tau0 + 0.9f * static_cast<float>(n));
@@ -62,24 +63,24 @@ class EmissionHistory {
     // delay of d samples the record sought is d/B records back.
     const int size = static_cast<int>(records_.size());
     int seen = std::clamp(last_back_ + 1, 0, std::max(count_ - 1, 0));
-    int r = (newest_ - seen + size) % size;
+    int r = newest_ - seen < 0 ? newest_ - seen + size : newest_ - seen;  // (a ring: no division)
     while (seen > 0) {
-      const int next = (r + 1) % size;
+      const int next = r + 1 == size ? 0 : r + 1;
       if (static_cast<float>(records_[static_cast<std::size_t>(next)].start - base) > -frac) break;
       r = next;
       --seen;
     }
-    int i = 0;
+    int i = 0, bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf
     while (i < n) {
       if (count_ == 0) {
         std::fill(out + i, out + n, 0.0f);
-        return;
+        return true;
       }
       // the record holding emission time e_i (walk back from the newest)
       const float e_rel_i = -frac + slope * static_cast<float>(i);  // e_i - base
       const EmittedBlock* b = &records_[static_cast<std::size_t>(r)];
       while (static_cast<float>(b->start - base) > e_rel_i && seen + 1 < count_) {
-        r = (r - 1 + size) % size;
+        r = r == 0 ? size - 1 : r - 1;
         ++seen;
         b = &records_[static_cast<std::size_t>(r)];
       }
@@ -96,14 +97,17 @@ class EmissionHistory {
       const float ph0 = static_cast<float>(b->phase - std::floor(b->phase));
       const float i0 = b->inc0, di = b->dinc, a0 = b->amp0, da = b->damp;
       const float off0 = -frac - start_rel;  // o_m = off0 + slope·m
-      // Over whole 16-lane groups, keeping only the run's lanes: a block usually falls in two runs,
-      // and scalar remainders would cost more than the lanes computed in vain.
+      // Over whole 16-lane groups, storing only the run's lanes (masked stores: a blend would load
+      // what the run before just stored, and a masked load waits for that store): a block usually
+      // falls in two runs, and scalar remainders would cost more than the lanes computed in vain.
       const int from = i & ~15, to = std::min(n, (j + 15) & ~15);
       if (b->fade0 == 1.0f && b->fade_left == 0.0f) {
         for (int m = from; m < to; ++m) {
           const float o = off0 + slope * static_cast<float>(m);
           const float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f));
-          out[m] = (m >= i && m < j) ? v : out[m];
+          const bool in = m >= i && m < j;  // (v used outside the if: GCC would sink it in and not if-convert)
+          if (in) out[m] = v;
+          bad |= in & !(v - v == 0.0f);
         }
       } else {  // fading: times sin(π/2 · w(o))
         const float w0 = b->fade0, dw = b->dfade, end = b->fade_end, left = b->fade_left;
@@ -111,13 +115,15 @@ class EmissionHistory {
           const float o = off0 + slope * static_cast<float>(m);
           const float w = o < left ? w0 + dw * o : end;
           const float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f)) * sin_turns(0.25f * w);
-          out[m] = (m >= i && m < j) ? v : out[m];
+          const bool in = m >= i && m < j;  // (v used outside the if: GCC would sink it in and not if-convert)
+          if (in) out[m] = v;
+          bad |= in & !(v - v == 0.0f);
         }
       }
       i = j;
       // later samples have later emission times: move forward again if a newer record holds them
       while (seen > 0) {
-        const int next = (r + 1) % size;
+        const int next = r + 1 == size ? 0 : r + 1;
         const float next_start = static_cast<float>(records_[static_cast<std::size_t>(next)].start - base);
         if (next_start > -frac + slope * static_cast<float>(i)) break;
         r = next;
@@ -125,6 +131,7 @@ class EmissionHistory {
       }
     }
     last_back_ = seen;
+    return bad == 0;
   }
 
  private:

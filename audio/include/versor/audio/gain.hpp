@@ -23,18 +23,26 @@ namespace versor::audio {
   return t > x ? t - 1.0f : t;
 }
 
-// sin(2πx) for |x| < 2³¹, branch-free so loops over it vectorise: reduce to one turn, fold to a
-// quarter wave (sin πa = sin π(1-a)), odd Taylor series to degree 11 (|error| < 1e-7 on [0, π/2]).
+// x rounded to the nearest integer (ties to even) for |x| < 2²²: adding 1.5·2²³ leaves no fraction
+// bits, subtracting it back is exact. Two additions on every target (std::nearbyint is one
+// instruction with SSE4.1, but GCC will not if-convert a loop with conditional stores around it).
+[[nodiscard]] inline float round_nearest(float x) noexcept {
+  constexpr float shift = 12582912.0f;  // 1.5 · 2²³
+  return (x + shift) - shift;
+}
+
+// sin(2πx) for |x| < 2²², branch-free so loops over it vectorise. r = x − round(x) ∈ [−½, ½], a = |r|; with
+// t = 1 − 4a, sin 2πa = cos(πt/2) = (1 − t²) Q(t²) and 1 − t² = 8a(1 − 2a) (no cancellation near the
+// zeros, so the error stays relative there); 8Q is a degree-4 least-squares fit to 8 cos(πt/2)/(1 − t²)
+// on Chebyshev nodes with Q(0) = 1 held (|sin error| < 3e-10 before float rounding, which is ~1e-7).
+// Exactly 0 at x = 0 and ±½, exactly ±1 at x = ±¼. 13 operations.
 [[nodiscard]] inline float sin_turns(float x) noexcept {
-  x -= floor_small(x + 0.5f);  // [-0.5, 0.5]
-  const float y = 2.0f * x;    // sin(π y), y in [-1, 1]
-  const float a0 = std::fabs(y);
-  const float a = a0 < 1.0f - a0 ? a0 : 1.0f - a0;  // [0, 0.5] (a ternary, not fmin: it inlines)
-  const float z = std::numbers::pi_v<float> * a, z2 = z * z;
-  const float s =
-      z * (1.0f +
-           z2 * (-1.0f / 6 + z2 * (1.0f / 120 + z2 * (-1.0f / 5040 + z2 * (1.0f / 362880 + z2 * (-1.0f / 39916800))))));
-  return std::copysign(s, y);
+  const float r = x - round_nearest(x);
+  const float a = std::fabs(r);
+  const float t = 1.0f - 4.0f * a, w = t * t;
+  const float q8 = 8.0f + w * (-1.8696043023734656f +
+                               w * (0.15975039621664414f + w * (-0.0071512861434452415f + w * 0.00019059730126048748f)));
+  return std::copysign(a * (1.0f - 2.0f * a) * q8, r);
 }
 
 }  // namespace versor::audio
