@@ -14,6 +14,9 @@ add_library(versor_audio STATIC
   src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp
   src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp src/field.cpp)
 add_library(versor::audio ALIAS versor_audio)
+# No floating-point traps are ever enabled here, and GCC only if-converts (and so vectorises) a loop
+# with conditional stores around the sine (EmissionHistory::render) when it may assume that.
+target_compile_options(versor_audio PRIVATE -fno-trapping-math)
 target_include_directories(versor_audio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Positions and orientations are the algebra's Vec and Rot (header-only versor::ga).

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 #include <versor/audio/gain.hpp>
 
@@ -101,25 +102,30 @@ class EmissionHistory {
       // what the run before just stored, and a masked load waits for that store): a block usually
       // falls in two runs, and scalar remainders would cost more than the lanes computed in vain.
       const int from = i & ~15, to = std::min(n, (j + 15) & ~15);
-      if (b->fade0 == 1.0f && b->fade_left == 0.0f) {
+      const float w0 = b->fade0, dw = b->dfade, end = b->fade_end, left = b->fade_left;
+      const bool fading = !(w0 == 1.0f && left == 0.0f);
+      // Bounded parameters give finite samples (in the run 0 ≤ o ≤ length ≤ 2048, so with these
+      // bounds |φ| < 2 + 4096 + ½·¼·4096² < 2²², |A| < 1e34, |w| < 2²²);
+      // only a block outside the bounds (NaN, inf, absurd) has its samples checked.
+      const bool bounded = std::fabs(a0) <= 1e30f && std::fabs(da) <= 1e30f && std::fabs(i0) <= 1.0f &&
+                           std::fabs(di) <= 0.25f && std::fabs(ph0) <= 2.0f &&
+                           (!fading || (std::fabs(w0) <= 1e3f && std::fabs(dw) <= 1e3f && std::fabs(end) <= 1e3f));
+      auto run = [&](auto fade, auto check) {
         for (int m = from; m < to; ++m) {
           const float o = off0 + slope * static_cast<float>(m);
-          const float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f));
-          const bool in = m >= i && m < j;  // (v used outside the if: GCC would sink it in and not if-convert)
+          float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f));
+          if constexpr (fade) v *= sin_turns(0.25f * (o < left ? w0 + dw * o : end));  // sin(π/2 · w(o))
+          const bool in = m >= i && m < j;
           if (in) out[m] = v;
-          bad |= in & !(v - v == 0.0f);
+          if constexpr (check) bad |= in & !(v - v == 0.0f);
         }
-      } else {  // fading: times sin(π/2 · w(o))
-        const float w0 = b->fade0, dw = b->dfade, end = b->fade_end, left = b->fade_left;
-        for (int m = from; m < to; ++m) {
-          const float o = off0 + slope * static_cast<float>(m);
-          const float w = o < left ? w0 + dw * o : end;
-          const float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f)) * sin_turns(0.25f * w);
-          const bool in = m >= i && m < j;  // (v used outside the if: GCC would sink it in and not if-convert)
-          if (in) out[m] = v;
-          bad |= in & !(v - v == 0.0f);
-        }
-      }
+      };
+      using yes = std::true_type;
+      using no = std::false_type;
+      if (bounded)
+        fading ? run(yes{}, no{}) : run(no{}, no{});
+      else
+        fading ? run(yes{}, yes{}) : run(no{}, yes{});
       i = j;
       // later samples have later emission times: move forward again if a newer record holds them
       while (seen > 0) {
