@@ -37,6 +37,17 @@ namespace {
 constexpr int voice_count = 1024;
 constexpr int rendered_seconds = 10;
 constexpr float sample_rate = 48000.0f;
+// The float lanes of one vector in this build (the library's simd width: audio/src/simd.hpp).
+#if defined(__AVX512F__)
+constexpr int lanes = 16;
+constexpr const char* isa = "AVX-512";
+#elif defined(__AVX__)
+constexpr int lanes = 8;
+constexpr const char* isa = "AVX2";
+#else
+constexpr int lanes = 4;
+constexpr const char* isa = "SSE2 (portable)";
+#endif
 
 va::Layout octagon() {
   va::Layout l;
@@ -178,20 +189,34 @@ int main(int argc, char** argv) {
         voice_count, rendered_seconds, st, vb, h3, extra, direct8);
     return 0;
   }
-  std::printf("\n%-34s %9s %9s %9s %6s\n", "1024 voices, 10 s at 48 kHz", "wall s", "cpu s", "target", "");
-  auto row = [&](const char* label, const std::string& key, double target) {
+  // ns per voice-sample, and the share of the FMA peak it reaches: the work counted is the model's
+  // 18 vector operations per voice-sample for the retarded sine (13 for the sine, 5 for its time,
+  // phase and amplitude) plus 2 per bus channel (the ramped gain, the sum), every one counted as an
+  // FMA slot; the peak is 2 FMA pipes × the build's lanes × the clock.
+  const double voice_samples = static_cast<double>(voice_count) * rendered_seconds * sample_rate;
+  const double ghz = benchmark::CPUInfo::Get().cycles_per_second / 1e9;
+  const double peak = ghz * 2 * lanes;  // FMA-slot operations per ns
+  std::printf("\n%s build (%d float lanes), %.2f GHz: FMA peak %.0f operations/ns\n", isa, lanes, ghz, peak);
+  std::printf("%-34s %9s %9s %9s %6s %9s %9s\n", "1024 voices, 10 s at 48 kHz", "wall s", "cpu s", "target", "",
+              "ns/v·smp", "of peak");
+  auto row = [&](const char* label, const std::string& key, double target, int bus) {
     const double w = get(rep.median, key), c = get(rep.cpu, key);
-    std::printf("%-34s %9.3f %9.3f %9.3f %6s\n", label, w, c, target, w >= 0 && w <= target ? "ok" : "MISS");
+    std::printf("%-34s %9.3f %9.3f %9.3f %6s", label, w, c, target, w >= 0 && w <= target ? "ok" : "MISS");
+    if (bus > 0 && c > 0) {  // from CPU time: what the render itself took on a shared machine
+      const double ns = c * 1e9 / voice_samples;
+      std::printf(" %9.3f %8.1f%%", ns, 100.0 * (18.0 + 2.0 * bus) / ns / peak);
+    }
+    std::printf("\n");
   };
-  row("stereo", std::string("render/stereo").append(n), 0.6);
-  row("vbap8 (octagon)", std::string("render/vbap8").append(n), 10.0);
-  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 2.2);
-  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 2.7);
-  row("binaural extra (the stage alone)", "binaural_bus/0", 0.5);
-  row("binaural extra, 8 moving direct", "binaural_bus/8", 0.5);
+  row("stereo", std::string("render/stereo").append(n), 0.4, 2);
+  row("vbap8 (octagon)", std::string("render/vbap8").append(n), 10.0, 8);
+  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 0.7, 16);
+  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, 24);
+  row("binaural extra (the stage alone)", "binaural_bus/0", 0.5, 0);
+  row("binaural extra, 8 moving direct", "binaural_bus/8", 0.5, 0);
   std::printf(
       "(medians of 3 runs; wall time is what the targets mean, CPU time shows what a shared machine\n"
-      " took from it; vbap8 has no target: 10 s would be real time)\n");
+      " took from it, and gives ns per voice-sample; vbap8 has no target: 10 s would be real time)\n");
   (void)bi, (void)st, (void)vb, (void)h3;
   return 0;
 }
