@@ -10,13 +10,15 @@ find_package(Threads REQUIRED)
 
 # DSP units are header-only (one per header); the set-up heavy parts and the library glue are here.
 add_library(versor_audio STATIC
-  src/rt_guard.cpp src/engine.cpp src/engine_grouped.cpp src/voice_mix.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
+  src/rt_guard.cpp src/engine.cpp src/engine_grouped.cpp src/emission_geometry.cpp src/voice_mix.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
   src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp
   src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp src/field.cpp)
 add_library(versor::audio ALIAS versor_audio)
 # No floating-point traps are ever enabled here, and GCC only if-converts (and so vectorises) a loop
-# with conditional stores around the sine (EmissionHistory::render) when it may assume that.
-target_compile_options(versor_audio PRIVATE -fno-trapping-math)
+# with conditional stores around the sine (EmissionHistory::render) when it may assume that; nor is
+# errno read after a square root, and only without it does a loop of std::sqrt vectorise
+# (emission_geometry.hpp). Neither changes a result.
+target_compile_options(versor_audio PRIVATE -fno-trapping-math -fno-math-errno)
 target_include_directories(versor_audio PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Positions and orientations are the algebra's Vec and Rot (header-only versor::ga).

@@ -8,6 +8,8 @@
 #include <versor/audio/field.hpp>
 #include <versor/audio/rt_guard.hpp>
 
+#include "emission_geometry.hpp"
+
 namespace versor::audio {
 
 std::size_t command_queue_size_in_library() noexcept { return sizeof(CommandQueue); }
@@ -72,7 +74,7 @@ Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatiali
   for (int c = 0; c < nb; ++c) bus_[static_cast<std::size_t>(c)] = &bus_storage_[static_cast<std::size_t>(c * b)];
   mono_.assign(static_cast<std::size_t>(b), 0.0f);
   stride_ = ((config_.max_voices + 15) & ~15) + 16;  // + one cache line: no power-of-two stride between channels (4K aliasing)
-  for (auto* a : {&ux_, &uy_, &uz_, &dist_, &tau_, &spread_}) a->assign(static_cast<std::size_t>(stride_), 0.0f);
+  for (auto* a : {&px_, &py_, &pz_, &vx_, &vy_, &vz_, &ux_, &uy_, &uz_, &dist_, &tau_, &spread_}) a->assign(static_cast<std::size_t>(stride_), 0.0f);
   hints_.assign(static_cast<std::size_t>(stride_), 0);
   gains_all_.assign(static_cast<std::size_t>(stride_ * nb), 0.0f);
   rows_.assign(static_cast<std::size_t>(group_ * b), 0.0f);
@@ -290,19 +292,12 @@ void Engine::render(int offset, int n) noexcept {
     // c τ = |p − v τ|, i.e. τ = d / (u·v + √((u·v)² + c² − |v|²)) — d/(c + ḋ) for radial motion —
     // the closing speed in the denominator kept ≥ c/2. Level, direction, directivity and air all
     // come from that emission position, as the phase does (docs/audio.md, Per-source path).
-    Vec p = tr.at(t_last);
-    float tau = 0;
-    if (config_.propagation_delay) {
-      const float d_now = norm(p);
-      const Vec u_now = d_now > 1e-6f ? (1.0f / d_now) * p : Vec(1, 0, 0);
-      const float uv = dot(u_now, tr.velocity);
-      const float root = std::sqrt(std::max(uv * uv + c_sound * c_sound - dot(tr.velocity, tr.velocity), 0.0f));
-      const float seconds = std::min(d_now / std::max(uv + root, 0.5f * c_sound), max_delay_s);
-      p = p - seconds * tr.velocity;
-      tau = seconds * fs;
-    }
-    const float d = norm(p);
-    const Vec u = d > 1e-6f ? (1.0f / d) * p : Vec(1, 0, 0);
+    const Vec p = tr.at(t_last);
+    const float px = p[0], py = p[1], pz = p[2], vx = tr.velocity[0], vy = tr.velocity[1], vz = tr.velocity[2];
+    float ux, uy, uz, d, tau;
+    detail::emission_geometry({&px, &py, &pz, &vx, &vy, &vz}, {&ux, &uy, &uz, &d, &tau}, 1, config_.propagation_delay,
+                              c_sound, max_delay_s, fs);
+    const Vec u(ux, uy, uz);
     if (s.direct >= 0) {  // on its direct slot's channel (the spatialiser told where), λ of it
       const float mix = s.direct_mix;
       if (mix < 1.0f) {

@@ -1,8 +1,8 @@
 // The grouped voice loop: the per-voice loop's formulae (engine.cpp, Engine::render) in three passes,
 // so the per-block work of each voice is not one long chain of dependent divisions and square roots
 // between two loops over samples:
-//   1. the emission geometry of every voice (τ, d, u) into arrays, one short loop whose iterations
-//      overlap;
+//   1. the emission geometry of every voice (τ, d, u): positions gathered into arrays, then one
+//      loop across them that vectorises (emission_geometry.hpp);
 //   2. every voice's gains in one call (Spatialiser::gains_batch, vectorised across voices), then
 //      the direct-slot share, the distance law and directivity;
 //   3. the signals, a group of voices at a time, into rows, mixed into the bus together
@@ -11,6 +11,8 @@
 #include <cmath>
 #include <versor/audio/detail/voice_mix.hpp>
 #include <versor/audio/engine.hpp>
+
+#include "emission_geometry.hpp"
 
 namespace versor::audio {
 
@@ -35,27 +37,19 @@ void Engine::render_grouped(int offset, int n) noexcept {
   const float max_delay_s = max_delay_samples_ / fs;
   const auto stride = static_cast<std::size_t>(stride_);
   const int count = active_count_;
-  // 1. Geometry (the per-voice loop's formula: emission position p − v τ, c τ = |p − v τ|).
+  // 1. Geometry: each voice's position and velocity gathered, then emission_geometry across them.
   for (int k = 0; k < count; ++k) {
     const Slot& s = slots_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k)])];
     const Track& tr = tracks_[s.id];
-    Vec p = tr.at(t_last);
-    float tau = 0;
-    if (config_.propagation_delay) {
-      const float d_now = norm(p);
-      const Vec u_now = d_now > 1e-6f ? (1.0f / d_now) * p : Vec(1, 0, 0);
-      const float uv = dot(u_now, tr.velocity);
-      const float root = std::sqrt(std::max(uv * uv + c_sound * c_sound - dot(tr.velocity, tr.velocity), 0.0f));
-      const float seconds = std::min(d_now / std::max(uv + root, 0.5f * c_sound), max_delay_s);
-      p = p - seconds * tr.velocity;
-      tau = seconds * fs;
-    }
-    const float d = norm(p);
-    const Vec u = d > 1e-6f ? (1.0f / d) * p : Vec(1, 0, 0);
+    const Vec p = tr.at(t_last);
     const auto i = static_cast<std::size_t>(k);
-    ux_[i] = u[0], uy_[i] = u[1], uz_[i] = u[2];
-    dist_[i] = d, tau_[i] = tau, spread_[i] = s.spread, hints_[i] = s.hint;
+    px_[i] = p[0], py_[i] = p[1], pz_[i] = p[2];
+    vx_[i] = tr.velocity[0], vy_[i] = tr.velocity[1], vz_[i] = tr.velocity[2];
+    spread_[i] = s.spread, hints_[i] = s.hint;
   }
+  detail::emission_geometry({px_.data(), py_.data(), pz_.data(), vx_.data(), vy_.data(), vz_.data()},
+                            {ux_.data(), uy_.data(), uz_.data(), dist_.data(), tau_.data()}, count,
+                            config_.propagation_delay, c_sound, max_delay_s, fs);
   // 2. Gains.
   float* g = gains_all_.data();
   spatialiser_->gains_batch(ux_.data(), uy_.data(), uz_.data(), spread_.data(), hints_.data(), count, g, stride_,

@@ -142,7 +142,8 @@ class Engine {
   // and a group's rendered blocks (group × block_size) with their ramps (group × bus, from, step).
   static constexpr int group_ = 16;
   int stride_ = 0;
-  std::vector<float> ux_, uy_, uz_, dist_, tau_, spread_, gains_all_, rows_, rows_g0_, rows_dg_;
+  std::vector<float> px_, py_, pz_, vx_, vy_, vz_, ux_, uy_, uz_, dist_, tau_, spread_, gains_all_, rows_, rows_g0_,
+      rows_dg_;
   std::vector<int> hints_;
   std::vector<std::unique_ptr<CommandQueue>> queues_;
   SnapshotChannel snapshots_;

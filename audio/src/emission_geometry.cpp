@@ -1,0 +1,43 @@
+// The emission geometry across voices (emission_geometry.hpp has the formula).
+#include <algorithm>
+#include <cmath>
+
+#include "emission_geometry.hpp"
+
+namespace versor::audio::detail {
+
+void emission_geometry(GeometryIn in, GeometryOut out, int count, bool delay, float c, float max_delay_s,
+                       float fs) noexcept {
+  const float* __restrict px = in.px;
+  const float* __restrict py = in.py;
+  const float* __restrict pz = in.pz;
+  const float* __restrict vx = in.vx;
+  const float* __restrict vy = in.vy;
+  const float* __restrict vz = in.vz;
+  float* __restrict ux = out.ux;
+  float* __restrict uy = out.uy;
+  float* __restrict uz = out.uz;
+  float* __restrict dist = out.d;
+  float* __restrict taus = out.tau;
+  for (int k = 0; k < count; ++k) {
+    float x = px[k], y = py[k], z = pz[k], tau = 0.0f;
+    if (delay) {
+      const float d_now = std::sqrt(x * x + y * y + z * z);
+      const bool away = d_now > 1e-6f;
+      const float inv = 1.0f / d_now;
+      const float uv = (away ? inv * x : 1.0f) * vx[k] + (away ? inv * y : 0.0f) * vy[k] + (away ? inv * z : 0.0f) * vz[k];
+      const float vv = vx[k] * vx[k] + vy[k] * vy[k] + vz[k] * vz[k];
+      const float root = std::sqrt(std::max(uv * uv + c * c - vv, 0.0f));
+      const float seconds = std::min(d_now / std::max(uv + root, 0.5f * c), max_delay_s);
+      x = x - seconds * vx[k], y = y - seconds * vy[k], z = z - seconds * vz[k];
+      tau = seconds * fs;
+    }
+    const float d = std::sqrt(x * x + y * y + z * z);
+    const bool away = d > 1e-6f;
+    const float inv = 1.0f / d;
+    ux[k] = away ? inv * x : 1.0f, uy[k] = away ? inv * y : 0.0f, uz[k] = away ? inv * z : 0.0f;
+    dist[k] = d, taus[k] = tau;
+  }
+}
+
+}  // namespace versor::audio::detail
