@@ -6,22 +6,13 @@
 
 namespace versor::audio::detail {
 
-void emission_geometry(GeometryIn in, GeometryOut out, int count, bool delay, float c, float max_delay_s,
-                       float fs) noexcept {
-  const float* __restrict px = in.px;
-  const float* __restrict py = in.py;
-  const float* __restrict pz = in.pz;
-  const float* __restrict vx = in.vx;
-  const float* __restrict vy = in.vy;
-  const float* __restrict vz = in.vz;
-  float* __restrict ux = out.ux;
-  float* __restrict uy = out.uy;
-  float* __restrict uz = out.uz;
-  float* __restrict dist = out.d;
-  float* __restrict taus = out.tau;
+void emission_geometry(const float* __restrict px, const float* __restrict py, const float* __restrict pz,
+                       const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
+                       float* __restrict ux, float* __restrict uy, float* __restrict uz, float* __restrict dist,
+                       float* __restrict taus, int count, int delay, float c, float max_delay_s, float fs) noexcept {
   for (int k = 0; k < count; ++k) {
     float x = px[k], y = py[k], z = pz[k], tau = 0.0f;
-    if (delay) {
+    if (delay != 0) {  // (an int: GCC finds no vector type for a loop testing a bool parameter)
       const float d_now = std::sqrt(x * x + y * y + z * z);
       const bool away = d_now > 1e-6f;
       const float inv = 1.0f / d_now;

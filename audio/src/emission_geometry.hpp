@@ -9,16 +9,13 @@
 #pragma once
 namespace versor::audio::detail {
 
-struct GeometryIn {
-  const float *px, *py, *pz, *vx, *vy, *vz;
-};
-struct GeometryOut {
-  float *ux, *uy, *uz, *d, *tau;  // tau in samples
-};
-
-// Out of line, so that the per-voice loop's one voice runs the very instructions of the loop's
-// remainder (inlined into another function GCC may fuse a different product).
-void emission_geometry(GeometryIn in, GeometryOut out, int count, bool delay, float c, float max_delay_s,
-                       float fs) noexcept;
+// Positions p and velocities v in, per voice k: directions u_e, distances d_e and delays τ (samples)
+// out; delay 0 (no propagation delay): τ = 0 and p_e = p. Out of line, so that the per-voice loop's
+// one voice runs the very instructions of the loop's remainder (inlined into another function GCC
+// may fuse a different product). Plain pointer parameters: with them in a struct GCC does not
+// vectorise the loop, nor with a bool for `delay`.
+void emission_geometry(const float* px, const float* py, const float* pz, const float* vx, const float* vy,
+                       const float* vz, float* ux, float* uy, float* uz, float* d, float* tau, int count, int delay,
+                       float c, float max_delay_s, float fs) noexcept;
 
 }  // namespace versor::audio::detail

@@ -47,9 +47,9 @@ void Engine::render_grouped(int offset, int n) noexcept {
     vx_[i] = tr.velocity[0], vy_[i] = tr.velocity[1], vz_[i] = tr.velocity[2];
     spread_[i] = s.spread, hints_[i] = s.hint;
   }
-  detail::emission_geometry({px_.data(), py_.data(), pz_.data(), vx_.data(), vy_.data(), vz_.data()},
-                            {ux_.data(), uy_.data(), uz_.data(), dist_.data(), tau_.data()}, count,
-                            config_.propagation_delay, c_sound, max_delay_s, fs);
+  detail::emission_geometry(px_.data(), py_.data(), pz_.data(), vx_.data(), vy_.data(), vz_.data(), ux_.data(),
+                            uy_.data(), uz_.data(), dist_.data(), tau_.data(), count, config_.propagation_delay ? 1 : 0,
+                            c_sound, max_delay_s, fs);
   // 2. Gains.
   float* g = gains_all_.data();
   spatialiser_->gains_batch(ux_.data(), uy_.data(), uz_.data(), spread_.data(), hints_.data(), count, g, stride_,
