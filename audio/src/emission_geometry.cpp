@@ -16,7 +16,9 @@ void emission_geometry(const float* __restrict px, const float* __restrict py, c
       const float d_now = std::sqrt(x * x + y * y + z * z);
       const bool away = d_now > 1e-6f;
       const float inv = 1.0f / d_now;
-      const float uv = (away ? inv * x : 1.0f) * vx[k] + (away ? inv * y : 0.0f) * vy[k] + (away ? inv * z : 0.0f) * vz[k];
+      // u·v with u named first: so GCC fuses the products as it did in the per-voice loop's Vec form
+      const float ux0 = away ? inv * x : 1.0f, uy0 = away ? inv * y : 0.0f, uz0 = away ? inv * z : 0.0f;
+      const float uv = ux0 * vx[k] + uy0 * vy[k] + uz0 * vz[k];
       const float vv = vx[k] * vx[k] + vy[k] * vy[k] + vz[k] * vz[k];
       const float root = std::sqrt(std::max(uv * uv + c * c - vv, 0.0f));
       const float seconds = std::min(d_now / std::max(uv + root, 0.5f * c), max_delay_s);
