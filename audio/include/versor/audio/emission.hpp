@@ -98,9 +98,10 @@ class EmissionHistory {
       const float ph0 = static_cast<float>(b->phase - std::floor(b->phase));
       const float i0 = b->inc0, di = b->dinc, a0 = b->amp0, da = b->damp;
       const float off0 = -frac - start_rel;  // o_m = off0 + slope·m
-      // Over whole 16-lane groups, storing only the run's lanes (masked stores: a blend would load
-      // what the run before just stored, and a masked load waits for that store): a block usually
-      // falls in two runs, and scalar remainders would cost more than the lanes computed in vain.
+      // Over whole 16-lane groups, storing only the run's lanes (masked stores where the target has
+      // them: a blend there is a masked load of what the run before just stored, which waits for
+      // that store): a block usually falls in two runs, and scalar remainders would cost more than
+      // the lanes computed in vain.
       const int from = i & ~15, to = std::min(n, (j + 15) & ~15);
       const float w0 = b->fade0, dw = b->dfade, end = b->fade_end, left = b->fade_left;
       const bool fading = !(w0 == 1.0f && left == 0.0f);
@@ -116,7 +117,11 @@ class EmissionHistory {
           float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f));
           if constexpr (fade) v *= sin_turns(0.25f * (o < left ? w0 + dw * o : end));  // sin(π/2 · w(o))
           const bool in = m >= i && m < j;
-          if (in) out[m] = v;
+#if defined(__AVX__)
+          if (in) out[m] = v;  // a masked store (AVX's vmaskmov, AVX-512's masks)
+#else
+          out[m] = in ? v : out[m];  // no masked store here (SSE): a blend, whose plain load forwards
+#endif
           if constexpr (check) bad |= in & !(v - v == 0.0f);
         }
       };
