@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 #include <versor/audio/gain.hpp>
 
@@ -43,13 +44,14 @@ class EmissionHistory {
     last_back_ = 0;
   }
   void push(const EmittedBlock& b) noexcept {
-    newest_ = (newest_ + 1) % static_cast<int>(records_.size());
+    newest_ = newest_ + 1 == static_cast<int>(records_.size()) ? 0 : newest_ + 1;
     records_[static_cast<std::size_t>(newest_)] = b;
     count_ = std::min(count_ + 1, static_cast<int>(records_.size()));
   }
   // out[i] = the emission at t - τ_i, t = now + i, τ_i = τ0 + (τ1 - τ0)(i+1)/n; silence before the
   // first pushed block (and past the newest, which cannot happen for τ ≥ 0 after a push for [now, now+n)).
-  void render(float* __restrict out, std::int64_t now, int n, float tau0, float tau1) const noexcept {
+  // True when every sample written is finite (checked as they are made, not in another pass).
+  bool render(float* __restrict out, std::int64_t now, int n, float tau0, float tau1) const noexcept {
     tau0 = std::clamp(tau0, 0.0f, max_delay_);
     tau1 = std::clamp(tau1, 0.0f, max_delay_);
     tau1 = std::clamp(tau1, tau0 - 0.9f * static_cast<float>(n), tau0 + 0.9f * static_cast<float>(n));
@@ -62,24 +64,24 @@ class EmissionHistory {
     // delay of d samples the record sought is d/B records back.
     const int size = static_cast<int>(records_.size());
     int seen = std::clamp(last_back_ + 1, 0, std::max(count_ - 1, 0));
-    int r = (newest_ - seen + size) % size;
+    int r = newest_ - seen < 0 ? newest_ - seen + size : newest_ - seen;  // (a ring: no division)
     while (seen > 0) {
-      const int next = (r + 1) % size;
+      const int next = r + 1 == size ? 0 : r + 1;
       if (static_cast<float>(records_[static_cast<std::size_t>(next)].start - base) > -frac) break;
       r = next;
       --seen;
     }
-    int i = 0;
+    int i = 0, bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf
     while (i < n) {
       if (count_ == 0) {
         std::fill(out + i, out + n, 0.0f);
-        return;
+        return true;
       }
       // the record holding emission time e_i (walk back from the newest)
       const float e_rel_i = -frac + slope * static_cast<float>(i);  // e_i - base
       const EmittedBlock* b = &records_[static_cast<std::size_t>(r)];
       while (static_cast<float>(b->start - base) > e_rel_i && seen + 1 < count_) {
-        r = (r - 1 + size) % size;
+        r = r == 0 ? size - 1 : r - 1;
         ++seen;
         b = &records_[static_cast<std::size_t>(r)];
       }
@@ -96,28 +98,43 @@ class EmissionHistory {
       const float ph0 = static_cast<float>(b->phase - std::floor(b->phase));
       const float i0 = b->inc0, di = b->dinc, a0 = b->amp0, da = b->damp;
       const float off0 = -frac - start_rel;  // o_m = off0 + slope·m
-      // Over whole 16-lane groups, keeping only the run's lanes: a block usually falls in two runs,
-      // and scalar remainders would cost more than the lanes computed in vain.
+      // Over whole 16-lane groups, storing only the run's lanes (masked stores where the target has
+      // them: a blend there is a masked load of what the run before just stored, which waits for
+      // that store): a block usually falls in two runs, and scalar remainders would cost more than
+      // the lanes computed in vain.
       const int from = i & ~15, to = std::min(n, (j + 15) & ~15);
-      if (b->fade0 == 1.0f && b->fade_left == 0.0f) {
+      const float w0 = b->fade0, dw = b->dfade, end = b->fade_end, left = b->fade_left;
+      const bool fading = !(w0 == 1.0f && left == 0.0f);
+      // Bounded parameters give finite samples (in the run 0 ≤ o ≤ length ≤ 2048, so with these
+      // bounds |φ| < 2 + 4096 + ½·¼·4096² < 2²², |A| < 1e34, |w| < 2²²);
+      // only a block outside the bounds (NaN, inf, absurd) has its samples checked.
+      const bool bounded = std::fabs(a0) <= 1e30f && std::fabs(da) <= 1e30f && std::fabs(i0) <= 1.0f &&
+                           std::fabs(di) <= 0.25f && std::fabs(ph0) <= 2.0f &&
+                           (!fading || (std::fabs(w0) <= 1e3f && std::fabs(dw) <= 1e3f && std::fabs(end) <= 1e3f));
+      auto run = [&](auto fade, auto check) {
         for (int m = from; m < to; ++m) {
           const float o = off0 + slope * static_cast<float>(m);
-          const float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f));
-          out[m] = (m >= i && m < j) ? v : out[m];
+          float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f));
+          if constexpr (fade) v *= sin_turns(0.25f * (o < left ? w0 + dw * o : end));  // sin(π/2 · w(o))
+          const bool in = m >= i && m < j;
+#if defined(__AVX__)
+          if (in) out[m] = v;  // a masked store (AVX's vmaskmov, AVX-512's masks)
+#else
+          out[m] = in ? v : out[m];  // no masked store here (SSE): a blend, whose plain load forwards
+#endif
+          if constexpr (check) bad |= in & !(v - v == 0.0f);
         }
-      } else {  // fading: times sin(π/2 · w(o))
-        const float w0 = b->fade0, dw = b->dfade, end = b->fade_end, left = b->fade_left;
-        for (int m = from; m < to; ++m) {
-          const float o = off0 + slope * static_cast<float>(m);
-          const float w = o < left ? w0 + dw * o : end;
-          const float v = (a0 + da * o) * sin_turns(ph0 + i0 * o + 0.5f * di * o * (o - 1.0f)) * sin_turns(0.25f * w);
-          out[m] = (m >= i && m < j) ? v : out[m];
-        }
-      }
+      };
+      using yes = std::true_type;
+      using no = std::false_type;
+      if (bounded)
+        fading ? run(yes{}, no{}) : run(no{}, no{});
+      else
+        fading ? run(yes{}, yes{}) : run(no{}, yes{});
       i = j;
       // later samples have later emission times: move forward again if a newer record holds them
       while (seen > 0) {
-        const int next = (r + 1) % size;
+        const int next = r + 1 == size ? 0 : r + 1;
         const float next_start = static_cast<float>(records_[static_cast<std::size_t>(next)].start - base);
         if (next_start > -frac + slope * static_cast<float>(i)) break;
         r = next;
@@ -125,6 +142,7 @@ class EmissionHistory {
       }
     }
     last_back_ = seen;
+    return bad == 0;
   }
 
  private:
