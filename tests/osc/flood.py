@@ -1,7 +1,8 @@
 # A flood: a bounded burst of messages at full rate on the loopback (4 s) while the audio runs, one in
 # fifty of them refused (an unknown address); then every message is accounted for (received by the
 # server, or dropped by the kernel's socket buffer, which /proc/net/snmp counts), every refused one is
-# counted as rejected, no audio block missed its deadline, and the server still answers /status.
+# counted as rejected, no audio block's work outlasted its period (an overrun: the flood slowing the audio;
+# the misses that are late wake-ups are the machine's, docs/osc.md, Soak), and the server still answers.
 #   /usr/bin/python3 flood.py <versor> <tone.toml> <work folder>
 import os, sys, time
 
@@ -43,10 +44,10 @@ with Server(versor, patch) as server:
     after = c.wait_for("/status.reply")
     received = after[7] - before[7] - 1  # the second /status itself
     rejected = after[8] - before[8]
-    print("sent %d in 4 s (%.0f/s), received %d, rejected %d, kernel drops %d, deadline misses %d"
-          % (sent, sent / 4.0, received, rejected, drops, after[4] - before[4]))
+    print("sent %d in 4 s (%.0f/s), received %d, rejected %d, kernel drops %d, deadline misses %d (overruns %d)"
+          % (sent, sent / 4.0, received, rejected, drops, after[4] - before[4], after[13] - before[13]))
     check(received + drops >= sent and received <= sent, "every message accounted for")
     check(drops > 0 or rejected == refused, "every refused one counted as rejected")
-    check(after[4] == before[4], "no audio block missed its deadline")
+    check(after[13] == before[13], "no audio block's work took longer than its period")
     check(server.stop() == 0, "stopped cleanly")
 print("flood: passed")
