@@ -17,6 +17,7 @@ target_link_libraries(versor_ga_reference PUBLIC versor_ga)
 add_library(versor_ga_batch STATIC ga/src/batch_isa.cpp)
 add_library(versor::ga_batch ALIAS versor_ga_batch)
 target_link_libraries(versor_ga_batch PUBLIC versor_ga)
+versor_install(versor_ga_batch ga_batch)
 
 # engine/geo: the garden of geometry (header-only).
 add_library(versor_geo INTERFACE)

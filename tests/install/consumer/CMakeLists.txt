@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(versor_consumer LANGUAGES CXX)
 
-find_package(versor 0.1 CONFIG REQUIRED COMPONENTS engine runtime audio)
+find_package(versor 0.1 CONFIG REQUIRED COMPONENTS engine ga_batch runtime audio)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE versor::engine versor::runtime versor::audio)
+target_link_libraries(consumer PRIVATE versor::engine versor::ga_batch versor::runtime versor::audio)

@@ -17,6 +17,7 @@
 #include <versor/audio/offline.hpp>
 #include <versor/audio/stereo.hpp>
 #include <versor/cga.hpp>
+#include <versor/ga/batch_isa.hpp>
 #include <versor/runtime/error.hpp>
 #include <versor/runtime/expression.hpp>
 
@@ -42,6 +43,13 @@ int main() {
   for (std::size_t k = 0; k < expected.size(); ++k)
     check(std::fabs(center[k] - expected[k]) < 1e-12, "Round::center of the circle is not up(1, 1, 0)");
   check(std::fabs(Round::radius(circle) - 1) < 1e-12, "Round::radius of the circle is not 1");
+
+  // The batch transform on the path the CPU chose: a translation by (1, 2, 3) moves (1, 0, 0) to (2, 2, 3).
+  std::array<double, 2> xs{1, 0}, ys{0, 0}, zs{0, 0};
+  versor::ga::transform_points_dispatched(Trs(1, -0.5, -1, -1.5) * Rot(1, 0, 0, 0), xs.data(), ys.data(), zs.data(), xs.size());
+  check(std::fabs(xs[0] - 2) < 1e-12 && std::fabs(ys[0] - 2) < 1e-12 && std::fabs(zs[0] - 3) < 1e-12 &&
+            std::fabs(xs[1] - 1) < 1e-12,
+        "the dispatched batch transform did not translate by (1, 2, 3)");
 
   // The run-time layer: the circle bound to a name, its centre computed by an expression.
   const std::array<std::string_view, 1> names{"k"};
