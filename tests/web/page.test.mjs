@@ -12,7 +12,7 @@ import { spawnSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
 import { check, chromium, fail, curl, freePort, importPuppeteer, median, oscsend, pythonReply, readWav, scratch, Server,
-  treeNodes, waitFor } from "./support.mjs";
+  statusReply, treeNodes, waitFor } from "./support.mjs";
 
 const [versor, patches, otherPatch] = process.argv.slice(2);
 const dir = scratch("web-page");
@@ -196,6 +196,7 @@ try {
   // (a bundle at wall time Tc is applied at the sample the server renders at Tc)
   const ping = await page.$('[data-address="/voice/ping/gain_db"] input[type=range]');
   const pbox = await boxOf(ping);
+  const missesBefore = (await statusReply(oscPort))[4];
   const Tc = Date.now() + 300;
   await page.evaluate((Tc) => {
     window.versor.sendAt(Tc, "/voice/ping/gain_db", [["f", 0]]);
@@ -217,6 +218,9 @@ try {
   const inputs = (await page.evaluate((n) => window.versorPage.inputs.slice(n), since)).filter(([address, , v]) => address === "/voice/ping/gain_db");
   const rises = inputs.filter(([, , v], i) => v[0] > -60 && (i === 0 || inputs[i - 1][2][0] <= -60)).map(([, t]) => t);
   check(rises.length === moves, "the page sent " + rises.length + " rises, not " + moves);
+  // a block past its deadline meanwhile: the audio clock fell behind the wall clock, and an untimed change
+  // is then heard at a sample earlier than the wall-clock map says (docs/osc.md, Soak)
+  const lateBlocks = (await statusReply(oscPort))[4] - missesBefore;
 
   // the reload: an entity and its voice added, one removed, in the patch file; /patch/reload by oscsend
   await page.evaluate(() => (window.marker = 1));
@@ -263,7 +267,10 @@ try {
   // The server maps a timetag to the block it renders next, so the calibration lands up to a block after
   // its wall time: a change is heard between `lat` and `lat` + one block after it was made.
   const block = (256 / wav.rate) * 1000;
-  check(lat.every((x) => x > -block - 1), "an onset more than a block before its change (the calibration is off): " + lat);
+  if (lateBlocks === 0)
+    check(lat.every((x) => x > -block - 1), "an onset more than a block before its change (the calibration is off): " + lat);
+  else
+    step(lateBlocks + " audio blocks came late while the slider moved: the onsets' lower bound is not checked");
   check(median(lat) + block <= 20, "a slider's change took more than 20 ms to be heard: median " + median(lat) + " + a block");
   check(errors.length === 0, "the page had errors: " + errors.join("; "));
   console.log("web.page: passed");

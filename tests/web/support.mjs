@@ -122,6 +122,25 @@ print(json.dumps([got[0][0], *got[0][1]]) if got else "none")
   return JSON.parse(stdout);
 }
 
+// The server's /status.reply (its fields as numbers, docs/osc.md), asked by Python's liblo over UDP.
+export async function statusReply(port) {
+  const script = `
+import json, liblo, sys
+s = liblo.Server(0)
+got = []
+s.add_method("/status.reply", None, lambda p, a: got.append(a))
+s.send(liblo.Address("127.0.0.1", int(sys.argv[1])), "/status")
+for _ in range(100):
+    s.recv(50)
+    if got: break
+print(json.dumps(got[0] if got else None))
+`;
+  const { stdout } = await run("/usr/bin/python3", ["-c", script, String(port)]);
+  const reply = JSON.parse(stdout);
+  if (!reply) fail("no /status.reply from port " + port);
+  return reply;
+}
+
 // Debian's Chromium, headless, as root in a container: no sandbox, no GPU, nothing fetched from the
 // network on its own (without those flags it waits on the closed network), a profile of its own.
 export async function chromium(puppeteer, dir) {
