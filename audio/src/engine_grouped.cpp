@@ -109,14 +109,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
     float* row = &rows_[static_cast<std::size_t>(rows * b)];
     bool finite = true;
     if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
-      EmittedBlock blk;
-      blk.start = now_ + offset;
-      blk.length = n;
-      if (!voice.active() || !voice.describe(n, blk.phase, blk.inc0, blk.dinc, blk.amp0, blk.damp, blk.fade0, blk.dfade,
-                                             blk.fade_end, blk.fade_left))
-        s.tail -= n;
-      s.emitted.push(blk);
-      finite = s.emitted.render(row, now_ + offset, n, s.tau, tau);  // checked as it renders
+      finite = render_retarded(s, voice, row, offset, n, tau);  // checked as it renders
     } else {
       float* to = config_.propagation_delay ? mono : row;
       if (voice.active()) {
