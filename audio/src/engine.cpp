@@ -9,6 +9,7 @@
 #include <versor/audio/rt_guard.hpp>
 
 #include "emission_geometry.hpp"
+#include "retarded_block.hpp"
 
 namespace versor::audio {
 
@@ -267,17 +268,6 @@ void Engine::retire(int k) noexcept {
   active_[static_cast<std::size_t>(k)] = active_[static_cast<std::size_t>(--active_count_)];
 }
 
-bool Engine::render_retarded(Slot& s, Voice& voice, float* out, int offset, int n, float tau) noexcept {
-  EmittedBlock blk;
-  blk.start = now_ + offset;
-  blk.length = n;
-  if (!voice.active() || !voice.describe(n, blk.phase, blk.inc0, blk.dinc, blk.amp0, blk.damp, blk.fade0, blk.dfade,
-                                         blk.fade_end, blk.fade_left))
-    s.tail -= n;
-  s.emitted.push(blk);
-  return s.emitted.render(out, now_ + offset, n, s.tau, tau);
-}
-
 void Engine::render(int offset, int n) noexcept {
   if (config_.grouped_voices) return render_grouped(offset, n);
   const int nb = spatialiser_->bus_channels();
@@ -338,7 +328,7 @@ void Engine::render(int offset, int n) noexcept {
     }
     const float* sig = mono;
     if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
-      (void)render_retarded(s, voice, delayed, offset, n, tau);  // checked below, as the other paths
+      (void)detail::render_retarded(s.emitted, s.tail, voice, delayed, now_ + offset, n, s.tau, tau);  // checked below, as the other paths
       sig = delayed;
     } else {
       if (voice.active()) {

@@ -13,6 +13,7 @@
 #include <versor/audio/engine.hpp>
 
 #include "emission_geometry.hpp"
+#include "retarded_block.hpp"
 
 namespace versor::audio {
 
@@ -109,7 +110,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
     float* row = &rows_[static_cast<std::size_t>(rows * b)];
     bool finite = true;
     if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
-      finite = render_retarded(s, voice, row, offset, n, tau);  // checked as it renders
+      finite = detail::render_retarded(s.emitted, s.tail, voice, row, now_ + offset, n, s.tau, tau);  // checked as it renders
     } else {
       float* to = config_.propagation_delay ? mono : row;
       if (voice.active()) {

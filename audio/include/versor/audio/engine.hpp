@@ -121,9 +121,6 @@ class Engine {
   void apply(const Command& c) noexcept;
   void render(int offset, int n) noexcept;
   void render_grouped(int offset, int n) noexcept;
-  // A retarded sine voice's block: its formula kept, the block heard at delays s.tau → tau rendered into
-  // out; false when a sample came out non-finite (both voice loops).
-  bool render_retarded(Slot& s, Voice& voice, float* out, int offset, int n, float tau) noexcept;
   void retire_grouped(int active_index) noexcept;  // retire() keeping the block's per-voice scratch in step
   void retire(int active_index) noexcept;
   void assign_direct(int frames) noexcept;
