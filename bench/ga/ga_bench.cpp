@@ -127,66 +127,59 @@ void BM_Reference_MotorOnPoint(benchmark::State& s) {
 
 // --- one motor on a million points, in place: three arrays, and blocks of 8 x, 8 y, 8 z ------------
 constexpr std::size_t kPoints = 1'000'000;
-void BM_MotorOnMillionPointBlocks(benchmark::State& s) {
+// The same million points (seed 9) as three arrays and as blocks of 8.
+struct PointArrays {
+  std::vector<double> x, y, z;
+};
+PointArrays random_point_arrays() {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-10, 10);
+  PointArrays p{std::vector<double>(kPoints), std::vector<double>(kPoints), std::vector<double>(kPoints)};
+  for (std::size_t i = 0; i < kPoints; ++i) p.x[i] = u(rng), p.y[i] = u(rng), p.z[i] = u(rng);
+  return p;
+}
+std::vector<versor::ga::PointBlock<double>> random_point_blocks() {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-10, 10);
   std::vector<versor::ga::PointBlock<double>> blocks(kPoints / 8);
   for (auto& b : blocks)
     for (std::size_t l = 0; l < 8; ++l) b.x[l] = u(rng), b.y[l] = u(rng), b.z[l] = u(rng);
+  return blocks;
+}
+// Times move(motor) over the million points, the motors cycled; ns per point as a counter.
+template <class Move>
+void time_million_points(benchmark::State& s, Move move) {
   const auto motors = random_motors(4);
   std::size_t k = 0;
   for (auto _ : s) {
-    versor::ga::transform_points(motors[k++ & kMask], blocks.data(), blocks.size());
+    move(motors[k++ & kMask]);
     benchmark::ClobberMemory();
   }
   s.counters["ns_per_point"] = benchmark::Counter(
       static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+void BM_MotorOnMillionPointBlocks(benchmark::State& s) {
+  auto blocks = random_point_blocks();
+  time_million_points(s, [&](const Mot& m) { versor::ga::transform_points(m, blocks.data(), blocks.size()); });
+}
 void BM_MotorOnMillionPoints(benchmark::State& s) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-10, 10);
-  std::vector<double> x(kPoints), y(kPoints), z(kPoints);
-  for (std::size_t i = 0; i < kPoints; ++i) x[i] = u(rng), y[i] = u(rng), z[i] = u(rng);
-  const auto motors = random_motors(4);
-  std::size_t k = 0;
-  for (auto _ : s) {
-    versor::ga::transform_points(motors[k++ & kMask], x.data(), y.data(), z.data(), kPoints);
-    benchmark::ClobberMemory();
-  }
-  s.counters["ns_per_point"] = benchmark::Counter(
-      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  auto p = random_point_arrays();
+  time_million_points(
+      s, [&](const Mot& m) { versor::ga::transform_points(m, p.x.data(), p.y.data(), p.z.data(), kPoints); });
 }
 
 // The direct formula x ↦ Q x + d (direct.hpp) on the same points in the same two layouts.
 void BM_DirectOnMillionPoints(benchmark::State& s) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-10, 10);
-  std::vector<double> x(kPoints), y(kPoints), z(kPoints);
-  for (std::size_t i = 0; i < kPoints; ++i) x[i] = u(rng), y[i] = u(rng), z[i] = u(rng);
-  const auto motors = random_motors(4);
-  std::size_t k = 0;
-  for (auto _ : s) {
-    direct::Rigid(motors[k++ & kMask].c.data()).apply(x.data(), y.data(), z.data(), kPoints);
-    benchmark::ClobberMemory();
-  }
-  s.counters["ns_per_point"] = benchmark::Counter(
-      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  auto p = random_point_arrays();
+  time_million_points(
+      s, [&](const Mot& m) { direct::Rigid(m.c.data()).apply(p.x.data(), p.y.data(), p.z.data(), kPoints); });
 }
 void BM_DirectOnMillionPointBlocks(benchmark::State& s) {
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-10, 10);
-  std::vector<versor::ga::PointBlock<double>> blocks(kPoints / 8);
-  for (auto& b : blocks)
-    for (std::size_t l = 0; l < 8; ++l) b.x[l] = u(rng), b.y[l] = u(rng), b.z[l] = u(rng);
-  const auto motors = random_motors(4);
-  std::size_t k = 0;
-  for (auto _ : s) {
-    const direct::Rigid map(motors[k++ & kMask].c.data());
+  auto blocks = random_point_blocks();
+  time_million_points(s, [&](const Mot& m) {
+    const direct::Rigid map(m.c.data());
     for (auto& b : blocks) map.apply(b.x, b.y, b.z, 8);
-    benchmark::ClobberMemory();
-  }
-  s.counters["ns_per_point"] = benchmark::Counter(
-      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  });
 }
 
 // The run-time-dispatched batch transform (batch_isa.hpp) on each instruction-set path the CPU has
@@ -197,18 +190,9 @@ void BM_IsaOnMillionPoints(benchmark::State& s) {
     s.SkipWithError("this CPU lacks the instruction set");
     return;
   }
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-10, 10);
-  std::vector<double> x(kPoints), y(kPoints), z(kPoints);
-  for (std::size_t i = 0; i < kPoints; ++i) x[i] = u(rng), y[i] = u(rng), z[i] = u(rng);
-  const auto motors = random_motors(4);
-  std::size_t k = 0;
-  for (auto _ : s) {
-    versor::ga::transform_points_isa(isa, motors[k++ & kMask], x.data(), y.data(), z.data(), kPoints);
-    benchmark::ClobberMemory();
-  }
-  s.counters["ns_per_point"] = benchmark::Counter(
-      static_cast<double>(kPoints) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  auto p = random_point_arrays();
+  time_million_points(
+      s, [&](const Mot& m) { versor::ga::transform_points_isa(isa, m, p.x.data(), p.y.data(), p.z.data(), kPoints); });
 }
 
 // --- five joint motors composed and applied to a point (the ga-benchmark kinematic chain) ------------

@@ -7,10 +7,10 @@
 # /midi/learned; the binding is appended to the patch file, the hot reload rebuilds it, and the parameter
 # takes the velocity's value v/127 over its range (0 … 64). Every process started here is stopped here.
 #   midi_jack.sh /usr/bin/python3 run_midi.py <versor> <tone.toml> <work folder>
-import json, os, re, shutil, signal, subprocess, sys, time
+import json, os, re, shutil, subprocess, sys, time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "osc"))
-from serverproc import Server, Client, check
+from serverproc import Server, Client, check, stop_process
 
 versor, patch_src, work = sys.argv[1:4]
 work = os.path.join(work, "run_midi_%d" % os.getpid())
@@ -43,16 +43,6 @@ def wait_value(port, address, want, rel, timeout=8.0):
 
 def jack_ports():
     return subprocess.run(["jack_lsp"], capture_output=True, text=True).stdout.split()
-
-
-def stop(p):
-    if p.poll() is None:
-        p.send_signal(signal.SIGTERM)
-        try:
-            p.wait(3)
-        except subprocess.TimeoutExpired:  # jack_midiseq sleeps through SIGTERM
-            p.kill()
-            p.wait()
 
 
 seq_name = "seq_%d" % os.getpid()
@@ -128,6 +118,6 @@ try:
         check(server.code == 0, "SIGTERM: exit 0")
 finally:
     for p in started:
-        stop(p)
+        stop_process(p, 3)  # jack_midiseq sleeps through SIGTERM: killed after 3 s
 shutil.rmtree(work, ignore_errors=True)
 print("midi.run: ok")

@@ -6,10 +6,10 @@
 # Every process started here is stopped here (avahi-daemon's pid file is its fixed /run/avahi-daemon/pid:
 # the test runs alone; where the machine's own avahi-daemon runs, that one is used instead).
 #   /usr/bin/python3 mdns.py <versor> <tone.toml> <work folder>
-import os, shutil, signal, subprocess, sys, time
+import os, shutil, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from serverproc import Server, check
+from serverproc import Server, check, stop_process
 
 versor, patch, work = sys.argv[1:4]
 work = os.path.abspath(os.path.join(work, "mdns_%d" % os.getpid()))
@@ -95,12 +95,6 @@ try:
     check(gone, "the advertisement withdrawn at the stop")
 finally:
     for p in reversed(started):
-        if p.poll() is None:
-            p.send_signal(signal.SIGTERM)
-            try:
-                p.wait(5)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+        stop_process(p, 5)
 shutil.rmtree(work, ignore_errors=True)
 print("mdns: ok")

@@ -3,6 +3,17 @@
 import os, re, signal, socket, subprocess, sys, time
 
 
+def stop_process(p, timeout=15):
+    """SIGTERM, then SIGKILL if p has not exited within timeout seconds; its exit code."""
+    if p.poll() is None:
+        p.send_signal(signal.SIGTERM)
+        try:
+            return p.wait(timeout)
+        except subprocess.TimeoutExpired:
+            p.kill()
+    return p.wait()
+
+
 def free_port():
     u = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     u.bind(("127.0.0.1", 0))
@@ -48,15 +59,8 @@ class Server:
         return self
 
     def stop(self, timeout=15):
-        if self.proc and self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGTERM)
-            try:
-                self.code = self.proc.wait(timeout)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.code = self.proc.wait()
-        elif self.proc:
-            self.code = self.proc.returncode
+        if self.proc:
+            self.code = stop_process(self.proc, timeout)
         return self.code
 
     def __exit__(self, *exc):

@@ -15,10 +15,10 @@
 #
 #   /usr/bin/python3 soak.py VERSOR PATCH|default SECONDS [--audio none|jack] [--rate 1000] [--reload-every 30]
 #                     [--warmup S] [--allow-misses FRACTION] [--work DIR]
-import argparse, json, os, random, re, shutil, signal, subprocess, sys, tempfile, time, urllib.request
+import argparse, json, os, random, re, shutil, subprocess, sys, tempfile, time, urllib.request
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "osc"))
-from serverproc import free_port  # noqa: E402
+from serverproc import free_port, stop_process  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("versor")
@@ -204,15 +204,7 @@ try:
         while client.recv(0):
             pass
     finally:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGTERM)
-            try:
-                code = proc.wait(30)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                code = proc.wait()
-        else:
-            code = proc.returncode
+        code = stop_process(proc, 30)
         out, err = proc.communicate()
         try:
             probe_out = probe.communicate(timeout=30)[0]
@@ -221,12 +213,7 @@ try:
             probe_out = probe.communicate()[0]
 finally:
     if jack_pid is not None:
-        jack_pid.send_signal(signal.SIGTERM)
-        try:
-            jack_pid.wait(10)
-        except subprocess.TimeoutExpired:
-            jack_pid.kill()
-            jack_pid.wait()
+        stop_process(jack_pid, 10)
 
 total = sent["good"] + sent["bad"] + sent["status"]
 stale = sum(1 for f in replies["fail"] if len(f) > 1 and str(f[1]).startswith("stale"))
