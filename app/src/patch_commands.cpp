@@ -31,15 +31,6 @@ std::unique_ptr<scene::Scene> load(const std::string& file, std::ostream& err, s
   return std::move(built.scene);
 }
 
-const char* kind_name(scene::EntityKind k) {
-  constexpr const char* names[] = {"frame", "element", "chain", "fluid", "hyper_fluid", "mesh"};
-  return names[static_cast<int>(k)];
-}
-const char* spatialiser_name(scene::SpatialiserName s) {
-  constexpr const char* names[] = {"stereo", "vbap", "ambisonics", "binaural"};
-  return names[static_cast<int>(s)];
-}
-
 }  // namespace
 
 int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err) {
@@ -57,7 +48,8 @@ int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err)
   out << (options.patch.empty() ? std::string(default_piece_name) : options.patch) << ": ok — "
       << (patch.name.empty() ? std::string("(unnamed)") : patch.name) << "\n";
   std::map<std::string, std::vector<std::string>> kinds;
-  for (int i = 1; i < s->entity_count(); ++i) kinds[kind_name(s->entity(i).kind)].push_back(s->entity(i).name);
+  for (int i = 1; i < s->entity_count(); ++i)
+    kinds[std::string(scene::name(s->entity(i).kind))].push_back(s->entity(i).name);
   out << "  entities  " << s->entity_count() - 1;
   for (const auto& [k, names] : kinds) {
     out << "\n    " << k << ":";
@@ -68,7 +60,7 @@ int run_check(const CheckOptions& options, std::ostream& out, std::ostream& err)
   out << "\n  mappings  " << patch.mappings.size();
   for (const auto& m : patch.mappings) out << "\n    " << m.from.text << " -> " << m.to;
   const auto& o = patch.output;
-  out << "\n  output    " << spatialiser_name(o.spatialiser);
+  out << "\n  output    " << scene::name(o.spatialiser);
   if (o.spatialiser == scene::SpatialiserName::ambisonics || o.spatialiser == scene::SpatialiserName::binaural)
     out << " order " << o.order;
   if (!o.layout.empty()) out << " on " << o.layout;

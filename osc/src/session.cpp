@@ -50,12 +50,10 @@ std::vector<std::string> osc_errors(const vs::Patch& p) {
 // What of the engine's making a reloaded patch asks otherwise ("" when nothing): the engine is made once,
 // so such a change is heard only after a restart, and the operator is told so.
 std::string engine_change(const vs::OutputSpec& was, const vs::OutputSpec& now) {
-  constexpr const char* names[] = {"stereo", "vbap", "ambisonics", "binaural"};
   std::string out;
   const auto add = [&](const std::string& what) { out += (out.empty() ? "" : ", ") + what; };
   if (was.spatialiser != now.spatialiser)
-    add(std::string("spatialiser ") + names[static_cast<int>(was.spatialiser)] + " -> " +
-        names[static_cast<int>(now.spatialiser)]);
+    add("spatialiser " + std::string(vs::name(was.spatialiser)) + " -> " + std::string(vs::name(now.spatialiser)));
   else if (was.spatialiser != vs::SpatialiserName::stereo && was.order != now.order)
     add("order " + std::to_string(was.order) + " -> " + std::to_string(now.order));
   if (was.layout_file != now.layout_file || was.decode != now.decode) add("layout");

@@ -20,4 +20,12 @@ check(os.listdir(tmp) == [], "the default piece's copy is removed at exit")
 r = subprocess.run([versor, "check"], capture_output=True, text=True, timeout=60)
 check(r.returncode == 0 and r.stdout.startswith("default piece: ok") and "ring_tone on ring" in r.stdout,
       "versor check without a patch checks the default piece (%r)" % r.stdout[:80])
+# and every example patch: each entity listed under its kind as the patch writes it (a field's kind
+# was past the end of the names `versor check` had, and it aborted)
+patches = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "patches")
+for name in sorted(f for f in os.listdir(patches) if f.endswith(".toml")):
+    r = subprocess.run([versor, "check", os.path.join(patches, name)], capture_output=True, text=True, timeout=60)
+    check(r.returncode == 0 and ": ok — " in r.stdout, "versor check %s (%s)" % (name, (r.stderr or r.stdout).strip()[-120:]))
+r = subprocess.run([versor, "check", os.path.join(patches, "sky_boost.toml")], capture_output=True, text=True, timeout=60)
+check("\n    field: " in r.stdout, "a field entity listed as a field (%r)" % r.stdout[:300])
 shutil.rmtree(tmp, ignore_errors=True)

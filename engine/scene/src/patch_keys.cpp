@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <versor/scene/patch.hpp>
 
 namespace versor::scene::detail {
 namespace {
@@ -1074,3 +1075,10 @@ std::string kinds_text(std::uint8_t bits) {
 std::span<const std::string_view> reserved_names() noexcept { return reserved; }
 
 }  // namespace versor::scene::detail
+
+namespace versor::scene {
+
+std::string_view name(EntityKind k) noexcept { return detail::kinds[static_cast<std::size_t>(k)]; }
+std::string_view name(SpatialiserName s) noexcept { return detail::spatialisers[static_cast<std::size_t>(s)]; }
+
+}  // namespace versor::scene

@@ -97,6 +97,7 @@ struct GeneratorsSpec {
 // --- entities --------------------------------------------------------------------------------------
 // sound_field is written kind = "field": an Ambisonic bed moved by the entity's rotation and a boost.
 enum class EntityKind : std::uint8_t { frame, element, chain, fluid, hyper_fluid, mesh, sound_field };
+[[nodiscard]] std::string_view name(EntityKind k) noexcept;  // as a patch writes it: "frame", …, "field"
 enum class FieldInput : std::uint8_t { file, bus };                           // an AmbiX file, or the engine's bus
 enum class FieldWeight : std::uint8_t { dominance, level, diffuse, tensor };  // field_matrix.hpp's weights
 enum class MeshShape : std::uint8_t { grid, sphere, torus };
@@ -195,6 +196,7 @@ struct MappingSpec {
 
 // --- output, render, the reserved control tables ----------------------------------------------------
 enum class SpatialiserName : std::uint8_t { stereo, vbap, ambisonics, binaural };
+[[nodiscard]] std::string_view name(SpatialiserName s) noexcept;  // as a patch writes it: "stereo", …
 enum class DistanceLawName : std::uint8_t { none, inverse, inverse_square, linear };
 
 struct OutputSpec {
