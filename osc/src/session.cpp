@@ -39,11 +39,12 @@ bool inside(const std::filesystem::path& folder, const std::filesystem::path& fi
   return !rel.empty() && *rel.begin() != ".." && rel.is_relative();
 }
 
-// Every error of the [osc] table's keys (ADM-OSC's binding, the navigation).
-std::vector<std::string> osc_errors(const vs::Patch& p) {
+// Every error of the [osc] table's keys (ADM-OSC's binding, the navigation, the page, the bindings).
+std::vector<std::string> osc_errors(const vs::Patch& p, const AddressSpace& space) {
   std::vector<std::string> out = adm_bindings(p).errors;
   for (const auto& e : navigation_spec(p).errors) out.push_back(e);
   for (const auto& e : page_layout(p).errors) out.push_back(e);  // the browser surface's [[osc.page]]
+  for (const auto& e : space.errors()) out.push_back(e);         // [[osc.bind]], resolved with the tree
   return out;
 }
 
@@ -78,9 +79,8 @@ Session::Session(SessionOptions options, RenderQueue& queue, Outbox& outbox, Sha
   sound_->start(*scene_, 0);
   rebuild_space();
   // the [osc] table's own keys (ADM-OSC, navigation): checked here, as the loader leaves them to us
-  auto errors = osc_errors(scene_->patch());
-  errors.insert(errors.end(), space_->errors().begin(), space_->errors().end());  // [[osc.bind]]
-  if (!errors.empty()) throw std::runtime_error(joined(errors, 1 << 16));
+  if (const auto errors = osc_errors(scene_->patch(), *space_); !errors.empty())
+    throw std::runtime_error(joined(errors, 1 << 16));
 }
 
 Session::~Session() {
@@ -124,9 +124,8 @@ void Session::swap(std::unique_ptr<vs::Scene> next) {
   if (on_scene) on_scene(*scene_);
   if (const std::string c = engine_change(engine_output_, scene_->patch().output); !c.empty() && log)
     log("reload: [output] " + c + ": the running sound keeps what it started with until a restart");
-  auto errors = osc_errors(scene_->patch());
-  errors.insert(errors.end(), space_->errors().begin(), space_->errors().end());  // [[osc.bind]]
-  if (!errors.empty() && log) log("[osc]: " + joined(errors, 1 << 16));
+  if (const auto errors = osc_errors(scene_->patch(), *space_); !errors.empty() && log)
+    log("[osc]: " + joined(errors, 1 << 16));
 }
 
 void Session::start_job(Command c, std::function<vs::SceneLoad()> build, std::unique_ptr<vs::PatchSource> source) {
