@@ -10,7 +10,8 @@
 // {"voices": 1024, "seconds": 10, "stereo_wall_s": …, "vbap8_wall_s": …, "hoa3_wall_s": …, "binaural_extra_s": …,
 //  "binaural_direct8_extra_s": …} (the stage with 8 direct paths on moving sources).
 // Diagnostic environment knobs: NODELAY=1 (no propagation delay), MAXDELAY=s (delay-line length),
-// DIRECTIVITY=a (every source directive, a = 0.5 cardioid, and spinning).
+// DIRECTIVITY=a (every source directive, a = 0.5 cardioid, and spinning), BED_ORDER=n (the Ambisonic
+// order of hoa3 and of binaural's bed, 3 unless set).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -63,8 +64,9 @@ va::Layout octagon() {
 std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
   if (kind == "stereo") return std::make_unique<va::StereoPanner>();
   if (kind == "vbap8") return std::make_unique<va::Vbap>(octagon());
-  if (kind == "hoa3") return std::make_unique<va::AmbisonicEncoder>(3);
-  return std::make_unique<va::BinauralRenderer>(3, va::BinauralRenderer::default_sofa_path(), sample_rate, 128);
+  const int order = std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3;
+  if (kind == "hoa3") return std::make_unique<va::AmbisonicEncoder>(order);
+  return std::make_unique<va::BinauralRenderer>(order, va::BinauralRenderer::default_sofa_path(), sample_rate, 128);
 }
 
 // Renders 10 s of 1024 orbiting sine voices (tools/scsynth's orbit.hpp); the set-up (allocation,
