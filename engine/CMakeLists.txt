@@ -12,9 +12,10 @@ add_library(versor_ga_reference STATIC ga/src/reference.cpp)
 add_library(versor::ga_reference ALIAS versor_ga_reference)
 target_link_libraries(versor_ga_reference PUBLIC versor_ga)
 
-# The batch transform with its instruction set chosen at run time (versor/ga/batch_isa.hpp): one file,
-# its loop compiled for AVX-512, AVX2 and baseline x86-64 by target attributes.
-add_library(versor_ga_batch STATIC ga/src/batch_isa.cpp)
+# The run-time choice of instruction set (versor/ga/isa.hpp, also the audio engine's) and the batch
+# transform on it (versor/ga/batch_isa.hpp): its loop compiled for AVX-512, AVX2 and baseline x86-64 by
+# target attributes in one file.
+add_library(versor_ga_batch STATIC ga/src/isa.cpp ga/src/batch_isa.cpp)
 add_library(versor::ga_batch ALIAS versor_ga_batch)
 target_link_libraries(versor_ga_batch PUBLIC versor_ga)
 versor_install(versor_ga_batch ga_batch)

@@ -9,11 +9,14 @@
 #include <versor/audio/rt_guard.hpp>
 
 #include "emission_geometry.hpp"
+#include "kernels.hpp"
 #include "retarded_block.hpp"
 
 namespace versor::audio {
 
 std::size_t command_queue_size_in_library() noexcept { return sizeof(CommandQueue); }
+
+ga::Isa Engine::isa() const noexcept { return kernels_->isa; }
 
 void validate(const EngineConfig& c) {
   const float rates[] = {44100.0f, 48000.0f, 88200.0f, 96000.0f};
@@ -27,6 +30,9 @@ void validate(const EngineConfig& c) {
     throw std::invalid_argument("audio: max_voices and max_sources must be positive");
   if (c.distance.reference <= 0 || c.distance.maximum < c.distance.reference)
     throw std::invalid_argument("audio: distance model needs 0 < reference <= maximum");
+  if (c.isa && !ga::isa_supported(*c.isa))
+    throw std::invalid_argument(std::string("audio: this CPU lacks the instruction set ") + ga::isa_name(*c.isa) +
+                                " (isa)");
 }
 
 Vec Engine::Track::at(std::int64_t t) const noexcept {
@@ -52,8 +58,9 @@ Rot unit_or_identity(const Rot& r) noexcept {
 }  // namespace
 
 Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatialiser)
-    : config_(config), spatialiser_(std::move(spatialiser)), snapshots_(config.max_sources) {
+    : config_(config), kernels_(nullptr), spatialiser_(std::move(spatialiser)), snapshots_(config.max_sources) {
   validate(config_);
+  kernels_ = config_.isa ? &detail::kernels_for(*config_.isa) : &detail::chosen_kernels();
   if (!spatialiser_) throw std::invalid_argument("audio: no spatialiser");
   const int b = config_.block_size, nb = spatialiser_->bus_channels();
   pool_.init(config_.sample_rate, config_.max_voices);
@@ -328,7 +335,7 @@ void Engine::render(int offset, int n) noexcept {
     }
     const float* sig = mono;
     if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
-      (void)detail::render_retarded(s.emitted, s.tail, voice, delayed, now_ + offset, n, s.tau, tau);  // checked below, as the other paths
+      (void)detail::render_retarded(*kernels_, s.emitted, s.tail, voice, delayed, now_ + offset, n, s.tau, tau);  // checked below, as the other paths
       sig = delayed;
     } else {
       if (voice.active()) {

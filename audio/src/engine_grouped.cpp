@@ -6,13 +6,14 @@
 //   2. every voice's gains in one call (Spatialiser::gains_batch, vectorised across voices), then
 //      the direct-slot share, the distance law and directivity;
 //   3. the signals, a group of voices at a time, into rows, mixed into the bus together
-//      (detail::mix_rows: the bus stays in registers across the group).
+//      (mix_rows: the bus stays in registers across the group; it and the retarded sine run on the
+//      instruction set chosen at run time, kernels.hpp).
 // Same formulae, same order of additions into the bus: the same bytes as the per-voice loop.
 #include <cmath>
-#include <versor/audio/detail/voice_mix.hpp>
 #include <versor/audio/engine.hpp>
 
 #include "emission_geometry.hpp"
+#include "kernels.hpp"
 #include "retarded_block.hpp"
 
 namespace versor::audio {
@@ -88,7 +89,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
   float* mono = mono_.data();
   int rows = 0;
   auto flush = [&] {
-    detail::mix_rows(bus_at_.data(), nb, rows_.data(), b, rows, rows_g0_.data(), rows_dg_.data(), n);
+    kernels_->mix_rows(bus_at_.data(), nb, rows_.data(), b, rows, rows_g0_.data(), rows_dg_.data(), n);
     rows = 0;
   };
   for (int k = 0; k < active_count_;) {
@@ -110,7 +111,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
     float* row = &rows_[static_cast<std::size_t>(rows * b)];
     bool finite = true;
     if (s.retarded) {  // sine: keep the block's formula, evaluate it at the retarded time
-      finite = detail::render_retarded(s.emitted, s.tail, voice, row, now_ + offset, n, s.tau, tau);  // checked as it renders
+      finite = detail::render_retarded(*kernels_, s.emitted, s.tail, voice, row, now_ + offset, n, s.tau, tau);  // checked as it renders
     } else {
       float* to = config_.propagation_delay ? mono : row;
       if (voice.active()) {

@@ -1,10 +1,10 @@
-// The grouped mix (detail/voice_mix.hpp) with GCC's vector types: one register per W samples, U
-// registers of bus at a time, so each bus sample is loaded and stored once per group, not per voice.
-#include <versor/audio/detail/voice_mix.hpp>
-
+// The grouped mix (kernels.hpp) with GCC's vector types: one register per W samples, U registers of
+// bus at a time, so each bus sample is loaded and stored once per group, not per voice. Compiled once
+// per instruction set, as emission_render.cpp is (VERSOR_AUDIO_ISA_NS, -march).
+#include "kernels.hpp"
 #include "simd.hpp"
 
-namespace versor::audio::detail {
+namespace versor::audio::detail::VERSOR_AUDIO_ISA_NS {
 namespace {
 using simd::load, simd::store, simd::vf;
 constexpr int W = simd::width;
@@ -55,4 +55,4 @@ void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int r
   }
 }
 
-}  // namespace versor::audio::detail
+}  // namespace versor::audio::detail::VERSOR_AUDIO_ISA_NS

@@ -30,6 +30,7 @@
 #include <versor/audio/offline.hpp>
 #include <versor/audio/stereo.hpp>
 #include <versor/audio/vbap.hpp>
+#include <versor/ga/isa.hpp>
 #include <versor/scsynth/orbit.hpp>
 
 namespace va = versor::audio;
@@ -38,17 +39,16 @@ namespace {
 constexpr int voice_count = 1024;
 constexpr int rendered_seconds = 10;
 constexpr float sample_rate = 48000.0f;
-// The float lanes of one vector in this build (the library's simd width: audio/src/simd.hpp).
+// The build's own instruction set (what the code outside the per-sample loops is compiled for).
 #if defined(__AVX512F__)
-constexpr int lanes = 16;
-constexpr const char* isa = "AVX-512";
-#elif defined(__AVX__)
-constexpr int lanes = 8;
-constexpr const char* isa = "AVX2";
+constexpr const char* build_isa = "AVX-512 build";
+#elif defined(__AVX2__)
+constexpr const char* build_isa = "AVX2 build";
 #else
-constexpr int lanes = 4;
-constexpr const char* isa = "SSE2 (portable)";
+constexpr const char* build_isa = "portable build (SSE2)";
 #endif
+// The float lanes of one vector of the per-sample loops' instruction set (chosen at run time).
+int lanes(versor::ga::Isa isa) { return isa == versor::ga::Isa::avx512 ? 16 : isa == versor::ga::Isa::avx2 ? 8 : 4; }
 
 va::Layout octagon() {
   va::Layout l;
@@ -194,11 +194,14 @@ int main(int argc, char** argv) {
   // ns per voice-sample, and the share of the FMA peak it reaches: the work counted is the model's
   // 18 vector operations per voice-sample for the retarded sine (13 for the sine, 5 for its time,
   // phase and amplitude) plus 2 per bus channel (the ramped gain, the sum), every one counted as an
-  // FMA slot; the peak is 2 FMA pipes × the build's lanes × the clock.
+  // FMA slot; the peak is 2 FMA pipes × the lanes of the loops' instruction set × the clock.
   const double voice_samples = static_cast<double>(voice_count) * rendered_seconds * sample_rate;
   const double ghz = benchmark::CPUInfo::Get().cycles_per_second / 1e9;
-  const double peak = ghz * 2 * lanes;  // FMA-slot operations per ns
-  std::printf("\n%s build (%d float lanes), %.2f GHz: FMA peak %.0f operations/ns\n", isa, lanes, ghz, peak);
+  const auto isa = versor::ga::chosen_isa();  // the engines' (EngineConfig::isa unset)
+  const double peak = ghz * 2 * lanes(isa);  // FMA-slot operations per ns
+  std::printf("\n%s, per-sample loops on %s (%d float lanes; VERSOR_ISA to choose), %.2f GHz: FMA peak %.0f "
+              "operations/ns\n",
+              build_isa, versor::ga::isa_name(isa), lanes(isa), ghz, peak);
   std::printf("%-34s %9s %9s %9s %6s %9s %9s\n", "1024 voices, 10 s at 48 kHz", "wall s", "cpu s", "target", "",
               "ns/v·smp", "of peak");
   auto row = [&](const char* label, const std::string& key, double target, int bus) {

@@ -4,7 +4,7 @@ add_executable(audio_tests
   alloc_hook.cpp
   dsp_test.cpp spatial_test.cpp engine_test.cpp layout_test.cpp binaural_test.cpp recorder_test.cpp
   directivity_test.cpp scsynth_test.cpp offline_test.cpp retarded_test.cpp fade_test.cpp files_test.cpp
-  field_test.cpp field_engine_test.cpp grouped_test.cpp)
+  field_test.cpp field_engine_test.cpp grouped_test.cpp isa_test.cpp)
 # FFTW in double precision is the tests' own spectrum analyser (spectrum.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VERSOR_TEST_FFTW REQUIRED IMPORTED_TARGET fftw3)
@@ -50,3 +50,10 @@ endforeach()
 add_library(audio_header_check OBJECT ${audio_header_units})
 target_link_libraries(audio_header_check PRIVATE versor::audio)
 target_compile_options(audio_header_check PRIVATE -O0)
+
+# The per-instruction-set objects define nothing outside their own namespace (isa_symbols.py says why).
+add_test(NAME audio.isa_symbols
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/isa_symbols.py
+                 "avx512=$<JOIN:$<TARGET_OBJECTS:versor_audio_avx512>,:>"
+                 "avx2=$<JOIN:$<TARGET_OBJECTS:versor_audio_avx2>,:>"
+                 "scalar=$<JOIN:$<TARGET_OBJECTS:versor_audio_scalar>,:>")

@@ -9,6 +9,7 @@
 #include <complex>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <vector>
 #include <versor/audio/engine.hpp>
 #include <versor/audio/offline.hpp>
@@ -32,8 +33,8 @@ double retarded_delay(const Motion& m, double t) {
 // Renders a source on `m` (a sine of f Hz at 0 dB from sample 0, inverse law from 1 m) for `frames`,
 // stereo; `air` turns on air absorption. Snapshots at 60 fps carry the exact position and velocity.
 std::vector<std::vector<float>> render(const Motion& m, double f, int frames, bool retarded_sines, bool air,
-                                       float max_delay_s = 0.3f) {
-  va::Engine e({.max_voices = 2, .max_delay_s = max_delay_s, .retarded_sines = retarded_sines},
+                                       float max_delay_s = 0.3f, std::optional<versor::ga::Isa> isa = {}) {
+  va::Engine e({.max_voices = 2, .max_delay_s = max_delay_s, .retarded_sines = retarded_sines, .isa = isa},
                std::make_unique<va::StereoPanner>());
   va::VoiceParams p{.frequency = static_cast<float>(f), .gain_db = 0.0f, .attack = 0.0f, .decay = 0.0f};
   auto engine_position = [&](double t) {  // engine = (−y_a, z_a, −x_a)
@@ -64,10 +65,10 @@ std::vector<std::vector<float>> render(const Motion& m, double f, int frames, bo
 // pan of u_e's lateral component. Level, direction and phase all at the emission time (the level at
 // the current position is 0.5 dB off approaching at t = 1 s, and d/(c + v·u) misses the delay of
 // oblique motion by (v/c)² of itself).
-void passing(bool retarded_sines) {
+void passing(bool retarded_sines, std::optional<versor::ga::Isa> isa = {}) {
   const Motion m{20.0, 3.0, -20.0, 0.0};
   const double f = 250.0;
-  const auto out = render(m, f, static_cast<int>(2 * fs), retarded_sines, false);
+  const auto out = render(m, f, static_cast<int>(2 * fs), retarded_sines, false, 0.3f, isa);
   double worst = 0;
   for (int i = static_cast<int>(0.2 * fs); i < static_cast<int>(1.9 * fs); ++i) {
     const double t = i / fs, s = retarded_delay(m, t), te = t - s;
@@ -78,11 +79,17 @@ void passing(bool retarded_sines) {
   }
   // Relative to the level 1/R_e; measured 7.8e-4, the delay's linear ramp across a block (before:
   // 0.060, the level and direction of the current position and the delay d/(c + v·u)).
-  EXPECT_LT(worst, 1e-3) << (retarded_sines ? "retarded sines" : "delay line");
+  EXPECT_LT(worst, 1e-3) << (retarded_sines ? "retarded sines" : "delay line") << " on "
+                         << versor::ga::isa_name(isa.value_or(versor::ga::chosen_isa()));
 }
 TEST(Retarded, APassingSourceIsHeardFromWhereItWasWhenTheSoundLeftIt) {
   passing(true);
   passing(false);
+}
+// The same on every instruction set the CPU has (the per-sample loops: audio/src/kernels.hpp).
+TEST(Retarded, EveryInstructionSetHearsThePassingSourceSo) {
+  for (auto isa : {versor::ga::Isa::scalar, versor::ga::Isa::avx2, versor::ga::Isa::avx512})
+    if (versor::ga::isa_supported(isa)) passing(true, isa);
 }
 
 // The one-pole air low-pass of distance d (distance.hpp) at the heard frequency.

@@ -54,7 +54,7 @@ TEST(BatchIsa, NamesParseAndOthersDoNot) {
 
 TEST(BatchIsa, EnvironmentChoosesThePath) {
   const char* env = std::getenv("VERSOR_ISA");
-  const Isa chosen = versor::ga::batch_isa();
+  const Isa chosen = versor::ga::chosen_isa();
   EXPECT_TRUE(versor::ga::isa_supported(chosen));
   if (env == nullptr) {  // the best the CPU has
     const Isa best = versor::ga::isa_supported(Isa::avx512) ? Isa::avx512

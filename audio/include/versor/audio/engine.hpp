@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <versor/audio/commands.hpp>
 #include <versor/audio/delay_line.hpp>
@@ -36,10 +37,14 @@
 #include <versor/audio/snapshot.hpp>
 #include <versor/audio/spatialiser.hpp>
 #include <versor/audio/voice_pool.hpp>
+#include <versor/ga/isa.hpp>
 
 namespace versor::audio {
 
 class SoundField;
+namespace detail {
+struct Kernels;
+}
 
 struct EngineConfig {
   float sample_rate = 48000.0f;  // 44100, 48000, 88200 or 96000
@@ -57,6 +62,9 @@ struct EngineConfig {
   // with the bus in registers; engine_grouped.cpp) or per voice (one voice at a time, the reference
   // the grouped loop is tested against). Both give the same bytes.
   bool grouped_voices = true;
+  // The instruction set of the per-sample loops (audio/src/kernels.hpp): unset, the best this CPU has
+  // (ga::chosen_isa, VERSOR_ISA overriding); one the CPU lacks is refused by the constructor.
+  std::optional<ga::Isa> isa{};
 };
 
 // Throws std::invalid_argument with one clear message for an unsupported rate or block size.
@@ -78,6 +86,8 @@ class Engine {
   [[nodiscard]] int output_channels() const noexcept { return spatialiser_->output_channels(); }
   [[nodiscard]] int bus_channels() const noexcept { return spatialiser_->bus_channels(); }
   [[nodiscard]] const EngineConfig& config() const noexcept { return config_; }
+  // The instruction set the per-sample loops run on.
+  [[nodiscard]] ga::Isa isa() const noexcept;
   [[nodiscard]] Spatialiser& spatialiser() noexcept { return *spatialiser_; }
   [[nodiscard]] int active_voices() const noexcept { return active_count_; }
   // The direct path (Spatialiser::direct_slots) the source's voice holds, −1 for none.
@@ -127,6 +137,7 @@ class Engine {
   void release_direct(Slot& s) noexcept;
 
   EngineConfig config_;
+  const detail::Kernels* kernels_;  // the per-sample loops of config_.isa or of ga::chosen_isa()
   std::unique_ptr<Spatialiser> spatialiser_;
   VoicePool pool_;
   std::vector<Slot> slots_;

@@ -2,34 +2,23 @@
 // (batch.hpp) compiled three times in one translation unit (engine/ga/src/batch_isa.cpp, GCC target
 // attributes: AVX-512, AVX2 + FMA, baseline x86-64), and a function pointer picked once from what the
 // CPU supports (__builtin_cpu_supports), so that a portable build still runs AVX-512 or AVX2 where the
-// CPU has them. VERSOR_ISA=scalar|avx2|avx512 in the environment overrides the choice (a path the CPU
-// lacks falls back to the best it has, with a message on stderr, once).
+// CPU has them; VERSOR_ISA overrides the choice (isa.hpp).
 //
 //     versor::ga::transform_points_dispatched(motor, xs, ys, zs, n);   // in place, double
 //     versor::ga::transform_points_isa(versor::ga::Isa::scalar, motor, xs, ys, zs, n);   // one path
 #pragma once
 
 #include <cstddef>
-#include <optional>
-#include <string_view>
 
 #include "versor/ga/algebras.hpp"
+#include "versor/ga/isa.hpp"
 #include "versor/ga/multivector.hpp"
 
 namespace versor::ga {
 
-enum class Isa { scalar, avx2, avx512 };
-
-[[nodiscard]] const char* isa_name(Isa) noexcept;
-// "scalar", "avx2" or "avx512"; nullopt for anything else.
-[[nodiscard]] std::optional<Isa> parse_isa(std::string_view) noexcept;
-[[nodiscard]] bool isa_supported(Isa) noexcept;  // by this CPU
-// The path transform_points_dispatched takes: VERSOR_ISA if set and supported, else the best supported.
-[[nodiscard]] Isa batch_isa() noexcept;
-
 using MotD = MV<CGA, cga_sets::Mot, double>;
 // n Euclidean points of three arrays moved by a unit motor, in place, on the given path (which must be
-// supported: isa_supported) or on batch_isa()'s.
+// supported: isa_supported) or on chosen_isa()'s.
 void transform_points_isa(Isa, const MotD& m, double* x, double* y, double* z, std::size_t n) noexcept;
 void transform_points_dispatched(const MotD& m, double* x, double* y, double* z, std::size_t n) noexcept;
 

@@ -1,0 +1,52 @@
+// The audio engine's per-sample loops — the retarded sine and the grouped mix, two thirds of a
+// 1,024-voice render — compiled once per instruction set (emission_render.cpp and voice_mix.cpp, each
+// built three times: -march=x86-64-v4, x86-64-v3 and x86-64, into the namespaces isa_avx512, isa_avx2
+// and isa_scalar), and a table of them per instruction set. The engine takes the table of its config's
+// isa, or of ga::chosen_isa() (the best the CPU has, VERSOR_ISA overriding), so that a portable build
+// still runs the loops on AVX-512 or AVX2 where the CPU has them.
+//
+// The loops:
+//   render_emission: EmissionHistory::render (emission.hpp), the sine heard at retarded time;
+//   mix_rows: a group of voices' blocks, already rendered into rows, summed into the bus with each
+//     voice's gain ramp, bus_c[i] += Σ_r sig_r[i] · (g0_rc + dg_rc · (i + 1)), the rows in order (the
+//     per-voice loop's order of additions, so the same bytes) and (r, c) skipped where g0 = dg = 0, as
+//     the per-voice loop skips them; the bus stays in registers across the rows. bus: nb channel
+//     pointers (at the segment's first sample); sig: rows × n samples, row r at sig + r·sig_stride;
+//     g0, dg: rows × nb, row-major.
+//
+//     const auto& k = versor::audio::detail::kernels_for(versor::ga::Isa::avx2);  // must be supported
+//     k.mix_rows(bus, nb, rows, stride, count, g0, dg, n);
+#pragma once
+#include <cstdint>
+#include <versor/audio/emission.hpp>
+#include <versor/ga/isa.hpp>
+
+namespace versor::audio::detail {
+
+#define VERSOR_AUDIO_KERNELS                                                                                      \
+  bool render_emission(const EmissionHistory& h, float* __restrict out, std::int64_t now, int n, float tau0,   \
+                       float tau1) noexcept;                                                                      \
+  void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int rows, const float* g0,          \
+                const float* dg, int n) noexcept;
+namespace isa_avx512 {
+VERSOR_AUDIO_KERNELS
+}
+namespace isa_avx2 {
+VERSOR_AUDIO_KERNELS
+}
+namespace isa_scalar {
+VERSOR_AUDIO_KERNELS
+}
+#undef VERSOR_AUDIO_KERNELS
+
+struct Kernels {
+  ga::Isa isa;
+  decltype(&isa_scalar::render_emission) render_emission;
+  decltype(&isa_scalar::mix_rows) mix_rows;
+};
+
+// The table of one instruction set (which must be supported: ga::isa_supported), and of chosen_isa().
+[[nodiscard]] const Kernels& kernels_for(ga::Isa) noexcept;
+[[nodiscard]] const Kernels& chosen_kernels() noexcept;
+
+}  // namespace versor::audio::detail
