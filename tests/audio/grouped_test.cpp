@@ -27,6 +27,15 @@ namespace {
 
 constexpr int voices = 300;
 constexpr float rate = 48000.0f;
+// The per-voice loop mixes with code compiled for the build's instruction set; the grouped loop's
+// per-sample loops run on the one asked for (isa_test.cpp compares those): here, the build's own.
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__) && defined(__AVX512DQ__)
+constexpr auto build_isa = versor::ga::Isa::avx512;
+#elif defined(__AVX2__) && defined(__FMA__)
+constexpr auto build_isa = versor::ga::Isa::avx2;
+#else
+constexpr auto build_isa = versor::ga::Isa::scalar;
+#endif
 
 std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
   if (kind.starts_with("stereo")) return std::make_unique<va::StereoPanner>();
@@ -45,7 +54,8 @@ std::vector<float> render(const std::string& kind, bool grouped, int* muted) {
                 .propagation_delay = !kind.ends_with("-nodelay"),
                 .retarded_sines = !kind.ends_with("-delayline"),
                 .command_queue_capacity = 4 * voices,
-                .grouped_voices = grouped},
+                .grouped_voices = grouped,
+                .isa = build_isa},
                make(kind));
   auto& q = e.command_queue(0);
   const va::Waveform waves[] = {va::Waveform::sine,     va::Waveform::saw,         va::Waveform::sine,
