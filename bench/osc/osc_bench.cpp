@@ -26,25 +26,14 @@
 #include <versor/osc/session.hpp>
 
 #include "../common/summary.hpp"
+#include "rig.hpp"
 
 namespace {
 
 using namespace versor::osc;
 
-struct Rig {
-  RenderQueue queue{1 << 16};
-  Outbox outbox;
-  Shared shared;
-  std::unique_ptr<Session> session;
-  std::unique_ptr<Dispatcher> dispatcher;
-  Rig() {
-    session = std::make_unique<Session>(
-        SessionOptions{.patch = std::string(VERSOR_SOURCE_DIR) + "/tests/osc/patches/tone.toml", .watch = false}, queue,
-        outbox, shared);
-    dispatcher = std::make_unique<Dispatcher>(session->engine(), 1, queue, outbox, shared,
-                                              AudioClock::fixed(Timetag{1} << 32, 48000));
-    dispatcher->set_space(session->space());
-  }
+struct Rig : test::SessionRig {
+  Rig() : SessionRig(test::tone_patch, 1 << 16, Timetag{1} << 32) {}
   void drain() {
     Command c;
     while (queue.try_dequeue(c)) benchmark::DoNotOptimize(c.v[0]);

@@ -103,9 +103,9 @@ if(VERSOR_CLANGXX)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_dispatch
     COMMAND ${VERSOR_CLANGXX} -fsanitize=fuzzer,address,undefined ${osc_fuzz_dispatch_objects}
       $<TARGET_FILE:versor_osc> $<TARGET_FILE:versor_scene> $<TARGET_FILE:versor_runtime> $<TARGET_FILE:versor_sim>
-      $<TARGET_FILE:versor_audio> -ltomlplusplus -lsndfile -lfftw3f -lmysofa -lportaudio -lasound -llo
+      $<TARGET_FILE:versor_audio> $<TARGET_FILE:versor_ga_batch> -lsleef -ltomlplusplus -lsndfile -lfftw3f -lmysofa -lportaudio -lasound -llo
       -lavahi-client -lavahi-common -lpthread -lm -o ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_dispatch
-    DEPENDS ${osc_fuzz_dispatch_objects} versor_osc versor_scene versor_runtime versor_sim versor_audio
+    DEPENDS ${osc_fuzz_dispatch_objects} versor_osc versor_scene versor_runtime versor_sim versor_audio versor_ga_batch
     COMMENT "Linking the libFuzzer target osc_fuzz_dispatch (clang++-14)" VERBATIM)
   add_custom_target(osc_fuzz DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_packet
     ${CMAKE_CURRENT_BINARY_DIR}/osc_fuzz_dispatch)

@@ -6,31 +6,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
-#include <versor/osc/dispatcher.hpp>
-#include <versor/osc/session.hpp>
+#include <vector>
+
+#include "rig.hpp"
 
 namespace {
-
-using namespace versor::osc;
-
-struct Rig {
-  RenderQueue queue{1 << 14};
-  Outbox outbox;
-  Shared shared;
-  std::unique_ptr<Session> session;
-  std::unique_ptr<Dispatcher> dispatcher;
-  Rig() {
-    session = std::make_unique<Session>(
-        SessionOptions{.patch = std::string(VERSOR_OSC_TEST_DIR) + "/patches/tone.toml", .watch = false}, queue,
-        outbox, shared);
-    dispatcher = std::make_unique<Dispatcher>(session->engine(), 1, queue, outbox, shared,
-                                              AudioClock::fixed(Timetag{3900000000u} << 32, 48000));
-    dispatcher->set_space(session->space());
-    session->on_space = [this](std::shared_ptr<const AddressSpace> s) { dispatcher->set_space(std::move(s)); };
-  }
-};
-
+using versor::osc::Outbox;
+using Rig = versor::osc::test::SessionRig;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

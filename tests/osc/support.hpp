@@ -1,5 +1,5 @@
-// What the osc tests share: a Session on the test patch with its Dispatcher on a fixed clock (sample 0
-// is the timetag `origin`), the replies decoded, and OSC packets written by hand.
+// What the osc tests share: a Session on the test patch with its Dispatcher on a fixed clock (rig.hpp),
+// the replies decoded, and OSC packets written by hand.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,14 +9,11 @@
 #include <memory>
 #include <string>
 #include <vector>
-#include <versor/osc/dispatcher.hpp>
 #include <versor/osc/packet.hpp>
-#include <versor/osc/session.hpp>
+
+#include "rig.hpp"
 
 namespace versor::osc::test {
-
-inline const std::string tone_patch = std::string(VERSOR_OSC_TEST_DIR) + "/patches/tone.toml";
-inline constexpr Timetag origin = (Timetag{3900000000u} << 32);
 
 // A reply, decoded: its address and arguments as text and numbers.
 struct Reply {
@@ -42,19 +39,8 @@ struct Collect : Sink {
   void fault(const Fault& f) override { faults.push_back(f); }
 };
 
-struct Rig {
-  RenderQueue queue{1 << 14};
-  Outbox outbox;
-  Shared shared;
-  std::unique_ptr<Session> session;
-  std::unique_ptr<Dispatcher> dispatcher;
-  explicit Rig(const std::string& patch = tone_patch) {
-    session = std::make_unique<Session>(SessionOptions{.patch = patch, .watch = false}, queue, outbox, shared);
-    dispatcher =
-        std::make_unique<Dispatcher>(session->engine(), 1, queue, outbox, shared, AudioClock::fixed(origin, 48000));
-    dispatcher->set_space(session->space());
-    session->on_space = [this](std::shared_ptr<const AddressSpace> s) { dispatcher->set_space(std::move(s)); };
-  }
+struct Rig : SessionRig {
+  using SessionRig::SessionRig;
   void send(const std::string& bytes, Peer from = 0) {
     dispatcher->packet({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()}, from);
   }
