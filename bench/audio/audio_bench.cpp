@@ -11,7 +11,8 @@
 //  "binaural_direct8_extra_s": …} (the stage with 8 direct paths on moving sources).
 // Diagnostic environment knobs: NODELAY=1 (no propagation delay), MAXDELAY=s (delay-line length),
 // DIRECTIVITY=a (every source directive, a = 0.5 cardioid, and spinning), BED_ORDER=n (the Ambisonic
-// order of hoa3 and of binaural's bed, 3 unless set).
+// order of hoa3 and of binaural's bed, 3 unless set), WAVEFORM=saw|square|triangle|fm|white_noise|pink_noise
+// (every voice of that waveform instead of a sine: through delay lines rather than at retarded time).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -69,6 +70,21 @@ std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
   return std::make_unique<va::BinauralRenderer>(order, va::BinauralRenderer::default_sofa_path(), sample_rate, 128);
 }
 
+va::Waveform waveform() {
+  const char* w = std::getenv("WAVEFORM");
+  if (w == nullptr) return va::Waveform::sine;
+  const std::map<std::string, va::Waveform> names{{"sine", va::Waveform::sine},         {"saw", va::Waveform::saw},
+                                                  {"square", va::Waveform::square},     {"triangle", va::Waveform::triangle},
+                                                  {"fm", va::Waveform::fm},             {"white_noise", va::Waveform::white_noise},
+                                                  {"pink_noise", va::Waveform::pink_noise}};
+  const auto it = names.find(w);
+  if (it == names.end()) {
+    std::fprintf(stderr, "audio_bench: WAVEFORM=%s is not a waveform; sines\n", w);
+    return va::Waveform::sine;
+  }
+  return it->second;
+}
+
 // Renders 10 s of 1024 orbiting sine voices (tools/scsynth's orbit.hpp); the set-up (allocation,
 // SOFA loading, FFT planning) is outside the timed part.
 void render(benchmark::State& state, const std::string& kind, int voices) {
@@ -82,7 +98,7 @@ void render(benchmark::State& state, const std::string& kind, int voices) {
                 .command_queue_capacity = voices + 16},
                make(kind));
   const float directivity = std::getenv("DIRECTIVITY") ? std::stof(std::getenv("DIRECTIVITY")) : 0.0f;
-  versor::scsynth::start_orbits(e, voices, directivity);
+  versor::scsynth::start_orbits(e, voices, directivity, waveform());
   va::OfflineRenderer r(e, 60.0);
   state.ResumeTiming();
   r.render(

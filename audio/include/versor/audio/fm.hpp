@@ -31,15 +31,23 @@ class Fm2 {
     return y;
   }
   // A block with the carrier frequency moving linearly to hz_end.
+  // Each sample's phases from its index, so the loop vectorises: with S(i) = i·inc0 + ½ i(i-1)·dinc
+  // (the carrier's advance over i samples), φc(i) = frac(φc + S(i)), φm(i) = frac(φm + ratio·S(i)).
   void process_block(float* out, int n, float hz_end) noexcept {
-    float inc = hz_ / sample_rate_;
+    const float inc0 = hz_ / sample_rate_;
     const float dinc = n > 0 ? (hz_end - hz_) / sample_rate_ / static_cast<float>(n) : 0.0f;
+    const double c0 = carrier_, m0 = modulator_, ratio = ratio_;
+    const float k = index_ / (2 * std::numbers::pi_v<float>);
     for (int i = 0; i < n; ++i) {
-      out[i] = sin_turns(static_cast<float>(carrier_) +
-                         index_ / (2 * std::numbers::pi_v<float>)*sin_turns(static_cast<float>(modulator_)));
-      step(inc);
-      inc += dinc;
+      const double fi = i, advance = fi * inc0 + 0.5 * fi * (fi - 1.0) * dinc;
+      const double c = c0 + advance, m = m0 + ratio * advance;
+      out[i] = sin_turns(static_cast<float>(c - std::floor(c)) + k * sin_turns(static_cast<float>(m - std::floor(m))));
     }
+    const double nd = n, advance = nd * inc0 + 0.5 * nd * (nd - 1.0) * dinc;
+    carrier_ = c0 + advance;
+    carrier_ -= std::floor(carrier_);
+    modulator_ = m0 + ratio * advance;
+    modulator_ -= std::floor(modulator_);
     hz_ = hz_end;
   }
 

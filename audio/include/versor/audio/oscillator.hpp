@@ -53,12 +53,29 @@ class Oscillator {
       phase_ += nd * inc0 + 0.5 * nd * (nd - 1.0) * dinc;
       phase_ -= std::floor(phase_);
     } else {
-      float inc = inc0;
-      for (int i = 0; i < n; ++i) {
-        out[i] = sample(static_cast<float>(phase_), inc);
-        advance(inc);
-        inc += dinc;
+      // φ(i) = frac(φ0 + i·inc0 + ½ i(i-1)·dinc) in double and dt(i) = inc0 + i·dinc, each sample
+      // from its index rather than from the one before, so the loop vectorises (one per waveform)
+      const double ph0 = phase_;
+      auto run = [&](auto wave) {
+        for (int i = 0; i < n; ++i) {
+          const double fi = i, f = ph0 + fi * inc0 + 0.5 * fi * (fi - 1.0) * dinc;
+          out[i] = wave(static_cast<float>(f - std::floor(f)), inc0 + static_cast<float>(i) * dinc);
+        }
+      };
+      switch (wave_) {
+        case Waveform::saw:
+          run([](float p, float dt) { return saw(p, dt); });
+          break;
+        case Waveform::square:
+          run([](float p, float dt) { return square(p, dt); });
+          break;
+        default:
+          run([](float p, float dt) { return triangle(p, dt); });
+          break;
       }
+      const double nd = n;
+      phase_ += nd * inc0 + 0.5 * nd * (nd - 1.0) * dinc;
+      phase_ -= std::floor(phase_);
     }
     inc_ = inc1;
   }
@@ -76,28 +93,34 @@ class Oscillator {
     inc_ = inc1;
   }
 
-  // Residuals (τ in [0,1) samples from the discontinuity on either side).
+  // Residuals (τ in [0,1) samples from the discontinuity on either side), branch-free (selects) so
+  // that block loops over them vectorise; dt ≤ 0 (no frequency) gives 0, as no jump comes near.
   [[nodiscard]] static float poly_blep(float t, float dt) noexcept {
-    if (t < dt) {
-      t /= dt;
-      return t + t - t * t - 1.0f;
-    }  // -(1-τ)²
-    if (t > 1.0f - dt) {
-      t = (t - 1.0f) / dt;
-      return t * t + t + t + 1.0f;
-    }  // (1+τ)²
-    return 0.0f;
+    const float a = t / dt, b = (t - 1.0f) / dt;
+    const float before = a + a - a * a - 1.0f;  // -(1-τ)²
+    const float after = b * b + b + b + 1.0f;   // (1+τ)²
+    return t < dt ? before : t > 1.0f - dt ? after : 0.0f;
   }
   [[nodiscard]] static float poly_blamp(float t, float dt) noexcept {
-    if (t < dt) {
-      const float u = 1.0f - t / dt;
-      return u * u * u / 6.0f;
-    }
-    if (t > 1.0f - dt) {
-      const float u = 1.0f - (1.0f - t) / dt;
-      return u * u * u / 6.0f;
-    }
-    return 0.0f;
+    const float u = t < dt ? 1.0f - t / dt : 1.0f - (1.0f - t) / dt;
+    return t < dt || t > 1.0f - dt ? u * u * u / 6.0f : 0.0f;
+  }
+  // The waveforms at phase p ∈ [0, 1) with phase increment dt per sample.
+  [[nodiscard]] static float saw(float p, float dt) noexcept {
+    return 2.0f * p - 1.0f - poly_blep(p, dt);  // jump of -2 at φ = 0
+  }
+  [[nodiscard]] static float square(float p, float dt) noexcept {
+    const float naive = p < 0.5f ? 1.0f : -1.0f;
+    float q = p + 0.5f;
+    q -= std::floor(q);
+    return naive + poly_blep(p, dt) - poly_blep(q, dt);  // +2 at 0, -2 at ½
+  }
+  [[nodiscard]] static float triangle(float p, float dt) noexcept {
+    const float naive = 1.0f - 4.0f * std::fabs(p - 0.5f);
+    float q = p + 0.5f;
+    q -= std::floor(q);
+    const float s = 8.0f * dt;  // slope change per sample: +s at φ = 0, -s at φ = ½
+    return naive + s * poly_blamp(p, dt) - s * poly_blamp(q, dt);
   }
 
  private:
@@ -106,20 +129,11 @@ class Oscillator {
       case Waveform::sine:
         return sin_turns(p);
       case Waveform::saw:
-        return 2.0f * p - 1.0f - poly_blep(p, dt);  // jump of -2 at φ = 0
-      case Waveform::square: {
-        const float naive = p < 0.5f ? 1.0f : -1.0f;
-        float q = p + 0.5f;
-        q -= std::floor(q);
-        return naive + poly_blep(p, dt) - poly_blep(q, dt);  // +2 at 0, -2 at ½
-      }
-      case Waveform::triangle: {
-        const float naive = 1.0f - 4.0f * std::fabs(p - 0.5f);
-        float q = p + 0.5f;
-        q -= std::floor(q);
-        const float s = 8.0f * dt;  // slope change per sample: +s at φ = 0, -s at φ = ½
-        return naive + s * poly_blamp(p, dt) - s * poly_blamp(q, dt);
-      }
+        return saw(p, dt);
+      case Waveform::square:
+        return square(p, dt);
+      case Waveform::triangle:
+        return triangle(p, dt);
     }
     return 0.0f;
   }

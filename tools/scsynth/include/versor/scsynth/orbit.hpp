@@ -26,11 +26,12 @@ struct Orbit {
           0.37f * static_cast<float>(v), 100.0f + 3.7f * static_cast<float>(v), -40.0f};
 }
 
-// Starts `voices` sine voices at sample 0, of directivity a (directivity.hpp; 0 omni).
-inline void start_orbits(audio::Engine& e, int voices, float directivity = 0.0f) {
+// Starts `voices` voices at sample 0 (sines unless told), of directivity a (directivity.hpp; 0 omni).
+inline void start_orbits(audio::Engine& e, int voices, float directivity = 0.0f,
+                         audio::Waveform waveform = audio::Waveform::sine) {
   for (int v = 0; v < voices; ++v) {
     const Orbit o = orbit(v);
-    audio::VoiceParams p{.waveform = audio::Waveform::sine, .frequency = o.frequency, .gain_db = o.gain_db};
+    audio::VoiceParams p{.waveform = waveform, .frequency = o.frequency, .gain_db = o.gain_db};
     (void)e.command_queue(0).try_enqueue(
         audio::Command::voice_on(static_cast<std::uint32_t>(v), 0, p, {0, 0, -1}, {.directivity = directivity}));
   }
