@@ -81,6 +81,8 @@ Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatiali
   rows_.assign(static_cast<std::size_t>(group_ * b), 0.0f);
   rows_g0_.assign(static_cast<std::size_t>(group_ * nb), 0.0f);
   rows_dg_.assign(static_cast<std::size_t>(group_ * nb), 0.0f);
+  for (auto* a : {&reach_ch_, &reach_row_}) a->assign(2 * group_, 0);
+  for (auto* a : {&reach_g0_, &reach_dg_}) a->assign(2 * group_, 0.0f);
   delayed_.assign(static_cast<std::size_t>(b), 0.0f);
   for (int q = 0; q < config_.command_queues; ++q)
     queues_.push_back(std::make_unique<CommandQueue>(static_cast<std::size_t>(config_.command_queue_capacity)));
@@ -90,6 +92,9 @@ Engine::Engine(const EngineConfig& config, std::unique_ptr<Spatialiser> spatiali
   nearest_.assign(static_cast<std::size_t>(k), -1);
   nearest_d2_.assign(static_cast<std::size_t>(k), 0.0f);
   direct_step_ = 1.0f / std::max(1.0f, std::ceil(0.02f * config_.sample_rate / static_cast<float>(b)));
+  mixed_ = nb - k;
+  for (int j = 0; j < k; ++j)
+    if (spatialiser_->direct_channel(j) != nb - k + j) mixed_ = nb;  // elsewhere: every voice mixes all
   meters_.init(spatialiser_->output_channels());
   // 1 s time constant for the load average
   meters_.set_average_coeff(1.0f - std::exp(-static_cast<float>(b) / config_.sample_rate));
@@ -155,6 +160,7 @@ void Engine::apply(const Command& c) noexcept {
         s.fresh = true;
         s.hint = 0;
         s.air_state = 0;
+        s.direct_left = -1;
       }
       Slot& s = slots_[static_cast<std::size_t>(v)];
       s.id = c.id;
@@ -201,6 +207,7 @@ int Engine::direct_slot_of(std::uint32_t id) const noexcept {
 
 void Engine::release_direct(Slot& s) noexcept {
   if (s.direct < 0) return;
+  s.direct_left = spatialiser_->direct_channel(s.direct);
   direct_owner_[static_cast<std::size_t>(s.direct)] = -1;
   direct_free_at_[static_cast<std::size_t>(s.direct)] = blocks_ + spatialiser_->direct_tail_blocks();
   s.direct = -1;
@@ -257,6 +264,14 @@ void Engine::assign_direct(int frames) noexcept {
         break;
       }
   }
+}
+
+int Engine::direct_reach(const Slot& s, int* ch) const noexcept {
+  if (mixed_ == spatialiser_->bus_channels()) return 0;  // mixed with the rest
+  int n = 0;
+  if (s.direct >= 0) ch[n++] = spatialiser_->direct_channel(s.direct);
+  if (s.direct_left >= 0 && (n == 0 || ch[0] != s.direct_left)) ch[n++] = s.direct_left;
+  return n;
 }
 
 void Engine::retire(int k) noexcept {
@@ -319,7 +334,10 @@ void Engine::render(int offset, int n) noexcept {
       const Rot r = rotor_lerp(turn.from, turn.to, tr.fraction(t_last));  // forward_axis divides by R R̃
       att *= directivity_gain(s.directivity, -dot(engine_to_adm(forward_axis(r)), u));
     }
-    for (int c = 0; c < nb; ++c) gn[c] *= att;
+    int reach[2];  // the direct channels it adds to; the other direct channels get 0 from it
+    const int nr = direct_reach(s, reach);
+    for (int c = 0; c < mixed_; ++c) gn[c] *= att;
+    for (int j = 0; j < nr; ++j) gn[reach[j]] *= att;
     float* gp = &gains_prev_[static_cast<std::size_t>(v * nb)];
     if (s.fresh) {
       for (int c = 0; c < nb; ++c) gp[c] = gn[c];
@@ -356,13 +374,16 @@ void Engine::render(int offset, int n) noexcept {
       s.air_state = y;
       sig = delayed;
     }
-    for (int c = 0; c < nb; ++c) {
+    auto mix = [&](int c) {
       const float g0 = gp[c], dg = (gn[c] - g0) * inv_n;
-      if (g0 == 0.0f && dg == 0.0f) continue;
+      if (g0 == 0.0f && dg == 0.0f) return;
       float* o = bus_at_[static_cast<std::size_t>(c)];
       for (int i = 0; i < n; ++i) o[i] += sig[i] * (g0 + dg * static_cast<float>(i + 1));
       gp[c] = gn[c];
-    }
+    };
+    for (int c = 0; c < mixed_; ++c) mix(c);
+    for (int j = 0; j < nr; ++j) mix(reach[j]);  // then the direct channels it reaches
+    s.direct_left = -1;                          // its gain there has reached 0
     s.tau = tau;
     if (!voice.active() && s.tail <= 0) {
       retire(k);

@@ -81,15 +81,25 @@ void Engine::render_grouped(int offset, int n) noexcept {
       const Rot r = rotor_lerp(turn.from, turn.to, tr.fraction(t_last));
       att *= directivity_gain(s.directivity, -dot(engine_to_adm(forward_axis(r)), u));
     }
-    for (int c = 0; c < nb; ++c) gk[static_cast<std::size_t>(c) * stride] *= att;
+    int reach[2];  // the direct channels it adds to (the other direct channels get 0 from it)
+    const int nr = direct_reach(s, reach);
+    for (int c = 0; c < mixed_; ++c) gk[static_cast<std::size_t>(c) * stride] *= att;
+    for (int j = 0; j < nr; ++j) gk[static_cast<std::size_t>(reach[j]) * stride] *= att;
   }
   // 3. Signals, a group at a time, and the mix.
   const int b = config_.block_size;
   float* mono = mono_.data();
   int rows = 0;
+  const int nm = mixed_;
+  int reached = 0;  // the group's (row, direct channel) ramps, each mixed alone after the group's bed
   auto flush = [&] {
-    detail::mix_rows(bus_at_.data(), nb, rows_.data(), b, rows, rows_g0_.data(), rows_dg_.data(), n);
-    rows = 0;
+    detail::mix_rows(bus_at_.data(), nm, rows_.data(), b, rows, rows_g0_.data(), rows_dg_.data(), n);
+    for (int j = 0; j < reached; ++j) {
+      const auto e = static_cast<std::size_t>(j);
+      const float* row = &rows_[static_cast<std::size_t>(reach_row_[e] * b)];
+      detail::mix_rows(&bus_at_[static_cast<std::size_t>(reach_ch_[e])], 1, row, b, 1, &reach_g0_[e], &reach_dg_[e], n);
+    }
+    rows = reached = 0;
   };
   for (int k = 0; k < active_count_;) {
     const auto i = static_cast<std::size_t>(k);
@@ -135,13 +145,24 @@ void Engine::render_grouped(int offset, int n) noexcept {
       for (int j = 0; j < n; ++j) row[j] = y += a * (row[j] - y);
       s.air_state = y;
     }
-    float* r0 = &rows_g0_[static_cast<std::size_t>(rows * nb)];
-    float* rd = &rows_dg_[static_cast<std::size_t>(rows * nb)];
-    for (int c = 0; c < nb; ++c) {
+    float* r0 = &rows_g0_[static_cast<std::size_t>(rows * nm)];
+    float* rd = &rows_dg_[static_cast<std::size_t>(rows * nm)];
+    for (int c = 0; c < nm; ++c) {
       const float gn = g[static_cast<std::size_t>(c) * stride + i], g0 = gp[c], dg = (gn - g0) * inv_n;
       r0[c] = g0, rd[c] = dg;
       if (!(g0 == 0.0f && dg == 0.0f)) gp[c] = gn;
     }
+    int reach[2];
+    const int nr = direct_reach(s, reach);
+    for (int j = 0; j < nr; ++j) {  // the direct channels it reaches, each its own ramp
+      const int c = reach[j];
+      const float gn = g[static_cast<std::size_t>(c) * stride + i], g0 = gp[c], dg = (gn - g0) * inv_n;
+      if (g0 == 0.0f && dg == 0.0f) continue;
+      const auto e = static_cast<std::size_t>(reached++);
+      reach_ch_[e] = c, reach_row_[e] = rows, reach_g0_[e] = g0, reach_dg_[e] = dg;
+      gp[c] = gn;
+    }
+    s.direct_left = -1;  // its gain there has reached 0
     s.tau = tau;
     if (++rows == group_) flush();
     if (!voice.active() && s.tail <= 0) {

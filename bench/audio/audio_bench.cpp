@@ -194,10 +194,13 @@ int main(int argc, char** argv) {
   // ns per voice-sample, and the share of the FMA peak it reaches: the work counted is the model's
   // 18 vector operations per voice-sample for the retarded sine (13 for the sine, 5 for its time,
   // phase and amplitude) plus 2 per bus channel (the ramped gain, the sum), every one counted as an
-  // FMA slot; the peak is 2 FMA pipes × the build's lanes × the clock.
+  // FMA slot; the peak is 2 FMA pipes × the build's lanes × the clock. Binaural's voices mix the bed's
+  // channels only (its direct channels are mixed by the 8 voices holding them alone).
   const double voice_samples = static_cast<double>(voice_count) * rendered_seconds * sample_rate;
   const double ghz = benchmark::CPUInfo::Get().cycles_per_second / 1e9;
   const double peak = ghz * 2 * lanes;  // FMA-slot operations per ns
+  const int bed_order = std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3;
+  const int bed = (bed_order + 1) * (bed_order + 1);
   std::printf("\n%s build (%d float lanes), %.2f GHz: FMA peak %.0f operations/ns\n", isa, lanes, ghz, peak);
   std::printf("%-34s %9s %9s %9s %6s %9s %9s\n", "1024 voices, 10 s at 48 kHz", "wall s", "cpu s", "target", "",
               "ns/v·smp", "of peak");
@@ -212,8 +215,8 @@ int main(int argc, char** argv) {
   };
   row("stereo", std::string("render/stereo").append(n), 0.4, 2);
   row("vbap8 (octagon)", std::string("render/vbap8").append(n), 10.0, 8);
-  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 0.7, 16);
-  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, 24);
+  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 0.7, bed);
+  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, bed);
   row("binaural extra (the stage alone)", "binaural_bus/0", 0.5, 0);
   row("binaural extra, 8 moving direct", "binaural_bus/8", 0.5, 0);
   std::printf(

@@ -113,6 +113,7 @@ class Engine {
     float tau = 0, air_state = 0, spread = 0, directivity = 0;
     int hint = 0, tail = 0;
     int direct = -1;       // the spatialiser's direct slot this voice holds
+    int direct_left = -1;  // the bus channel of the slot it gave up, whose gain still ramps to 0
     float direct_mix = 0;  // λ at the block's end: gains (1 − λ) bed + λ direct
     bool fresh = true, air = false, releasing = false, retarded = false, direct_fresh = false, direct_leaving = false;
   };
@@ -125,6 +126,8 @@ class Engine {
   void retire(int active_index) noexcept;
   void assign_direct(int frames) noexcept;
   void release_direct(Slot& s) noexcept;
+  // The direct channels (beyond the mixed_ first) voice s reaches this segment, into ch[2]; their count.
+  int direct_reach(const Slot& s, int* ch) const noexcept;
 
   EngineConfig config_;
   std::unique_ptr<Spatialiser> spatialiser_;
@@ -145,6 +148,8 @@ class Engine {
   std::vector<float> px_, py_, pz_, vx_, vy_, vz_, ux_, uy_, uz_, dist_, tau_, spread_, gains_all_, rows_, rows_g0_,
       rows_dg_;
   std::vector<int> hints_;
+  std::vector<int> reach_ch_, reach_row_;  // a group's ramps on direct channels: 2 a row at most
+  std::vector<float> reach_g0_, reach_dg_;
   std::vector<std::unique_ptr<CommandQueue>> queues_;
   SnapshotChannel snapshots_;
   Meters meters_;
@@ -160,6 +165,9 @@ class Engine {
   std::vector<float> nearest_d2_;
   std::int64_t blocks_ = 0;
   float direct_step_ = 1;  // λ's change per block: the bed ↔ direct crossfade takes ~20 ms
+  // The channels every voice mixes: the bus less the direct slots' channels when they are its last
+  // K (each carries one source: only its holder, or the one ramping out of it, adds to it).
+  int mixed_ = 0;
   std::atomic<SoundField*> fields_[max_fields] = {};
 };
 

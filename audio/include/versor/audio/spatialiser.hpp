@@ -39,6 +39,8 @@ class Spatialiser {
   // carries one source's signal alone (gain law(d)·D(θ), nothing else), rendered in finish() from
   // the direction last given by direct(). The engine gives them to its nearest point sources and
   // leaves a slot it gave up unused for direct_tail_blocks() blocks, while its tail plays out.
+  // gains() give 0 on them; when they are the bus's last K channels the engine mixes each only from
+  // the voice holding it (or ramping out of it), not from every voice.
   [[nodiscard]] virtual int direct_slots() const noexcept { return 0; }
   [[nodiscard]] virtual int direct_channel(int /*slot*/) const noexcept { return -1; }
   [[nodiscard]] virtual int direct_tail_blocks() const noexcept { return 0; }
