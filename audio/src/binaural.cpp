@@ -13,6 +13,29 @@
 
 namespace versor::audio {
 namespace {
+// The chord within which each measurement lists its neighbours (25°): a search for the nearest four
+// of a direction close to a listed one looks only there when that provably finds them (filter_for).
+constexpr float neighbourhood = 0.4329f;  // 2 sin(12.5°)
+
+// The spectra are kept split (each partition: B+1 real parts, then B+1 imaginary), so the
+// multiply-adds run across bins without shuffling FFTW's interleaved pairs apart.
+void split(const float* interleaved, float* re, int bins, float divisor = 1.0f) noexcept {
+  for (int i = 0; i < bins; ++i) re[i] = interleaved[2 * i] / divisor, re[bins + i] = interleaved[2 * i + 1] / divisor;
+}
+void interleave(const float* re, float* interleaved, int bins) noexcept {
+  for (int i = 0; i < bins; ++i) interleaved[2 * i] = re[i], interleaved[2 * i + 1] = re[bins + i];
+}
+// acc += x · h, bin by bin (complex, split).
+void multiply_add(float* __restrict acc, const float* __restrict x, const float* __restrict h, int bins) noexcept {
+  float* __restrict ai = acc + bins;
+  const float* __restrict xi = x + bins;
+  const float* __restrict hi = h + bins;
+  for (int i = 0; i < bins; ++i) {
+    const float xr = x[i], xm = xi[i], hr = h[i], hm = hi[i];
+    acc[i] += xr * hr - xm * hm;
+    ai[i] += xr * hm + xm * hr;
+  }
+}
 std::string mysofa_reason(int err) {
   switch (err) {
     case MYSOFA_INVALID_FORMAT:
@@ -132,10 +155,11 @@ BinauralRenderer::BinauralRenderer(int order, const std::string& path, float sam
         fftwf_execute(static_cast<fftwf_plan>(forward_));
         // 1/(2B) of the unnormalised inverse folded in here
         float* dst = &filters_[static_cast<std::size_t>(((k * 2 + e) * partitions_ + p) * cb)];
-        for (int i = 0; i < cb; ++i) dst[i] = spectrum_[i] / static_cast<float>(n2);
+        split(spectrum_, dst, bins_, static_cast<float>(n2));
       }
     }
   history_.assign(static_cast<std::size_t>(channels_ * n2), 0.0f);
+  split_.assign(static_cast<std::size_t>(cb), 0.0f);
   fdl_.assign(static_cast<std::size_t>(channels_ * partitions_ * cb), 0.0f);
   direct_count_ = direct_sources;
   if (direct_count_ == 0) return;
@@ -153,7 +177,7 @@ BinauralRenderer::BinauralRenderer(int order, const std::string& path, float sam
       fftwf_execute(static_cast<fftwf_plan>(forward_));
       float* dst =
           &aligned_[static_cast<std::size_t>(q) * static_cast<std::size_t>(pc) + static_cast<std::size_t>(p * cb)];
-      for (int i = 0; i < cb; ++i) dst[i] = spectrum_[i] / static_cast<float>(n2);
+      split(spectrum_, dst, bins_, static_cast<float>(n2));
     }
   }
   // The slot's input history: a block and the longest delay, 3 samples more for the interpolation.
@@ -168,6 +192,16 @@ BinauralRenderer::BinauralRenderer(int order, const std::string& path, float sam
     }
   }
   delayed_.assign(static_cast<std::size_t>(block_), 0.0f);
+  frac_.assign(static_cast<std::size_t>(block_), 0.0f);
+  whole_.assign(static_cast<std::size_t>(block_), 0);
+  around_at_.push_back(0);
+  for (int m = 0; m < m_count; ++m) {
+    for (int j = 0; j < m_count; ++j) {
+      const Vec d = measured_[static_cast<std::size_t>(j)] - measured_[static_cast<std::size_t>(m)];
+      if (std::sqrt(dot(d, d)) < neighbourhood) around_.push_back(j);
+    }
+    around_at_.push_back(static_cast<int>(around_.size()));
+  }
 }
 
 void BinauralRenderer::gains(const Vec& u, float spread, float* g, int& hint) const noexcept {
@@ -191,18 +225,34 @@ void BinauralRenderer::direct(int slot, const Vec& u, bool fresh) noexcept {
 }
 
 // The filter for u: the three nearest measurements weighted by 1/θ_i − 1/θ_4 (θ chord distances).
-void BinauralRenderer::filter_for(const Vec& u, std::array<std::vector<float>, 2>& f,
-                                  std::array<float, 2>& delay) const noexcept {
+// The nearest four are searched first among the neighbours of `nearest` (the last search's nearest
+// h): every measurement m outside them has |m − h| ≥ R, so |m − u| ≥ R − |u − h| by the triangle
+// inequality, and when that exceeds the fourth distance found (with a margin for rounding) no such m
+// can be among the four: the result is the whole search's, in the same order. Otherwise all are searched.
+void BinauralRenderer::filter_for(const Vec& u, std::array<std::vector<float>, 2>& f, std::array<float, 2>& delay,
+                                  int& nearest) const noexcept {
   int near[4] = {0, 0, 0, 0};
   float dist[4] = {1e9f, 1e9f, 1e9f, 1e9f};
-  for (int m = 0; m < static_cast<int>(measured_.size()); ++m) {
+  auto consider = [&](int m) {
     const Vec d = measured_[static_cast<std::size_t>(m)] - u;
     float c = dot(d, d);
-    if (c >= dist[3]) continue;
+    if (c >= dist[3]) return;
     int at = 3;
     for (; at > 0 && dist[at - 1] > c; --at) dist[at] = dist[at - 1], near[at] = near[at - 1];
     dist[at] = c, near[at] = m;
+  };
+  bool found = false;
+  if (nearest >= 0) {
+    const auto h = static_cast<std::size_t>(nearest);
+    for (int j = around_at_[h]; j < around_at_[h + 1]; ++j) consider(around_[static_cast<std::size_t>(j)]);
+    const Vec dh = measured_[static_cast<std::size_t>(nearest)] - u;
+    found = std::sqrt(dist[3]) < neighbourhood - std::sqrt(dot(dh, dh)) - 1e-4f;
   }
+  if (!found) {
+    for (float& d : dist) d = 1e9f;
+    for (int m = 0; m < static_cast<int>(measured_.size()); ++m) consider(m);
+  }
+  nearest = near[0];
   float w[3], sum = 0;
   const float far = std::sqrt(dist[3]);
   for (int i = 0; i < 3; ++i) {
@@ -215,15 +265,23 @@ void BinauralRenderer::filter_for(const Vec& u, std::array<std::vector<float>, 2
   const int pc = direct_partitions_ * 2 * bins_;
   for (int e = 0; e < 2; ++e) {
     float* out = f[static_cast<std::size_t>(e)].data();
-    std::fill(out, out + pc, 0.0f);
+    float wi[3];
+    const float* a[3];
+    int terms = 0;
     delay[static_cast<std::size_t>(e)] = 0;
     for (int i = 0; i < 3; ++i) {
       if (w[i] == 0.0f) continue;
-      const float wi = w[i] / sum;
-      const float* a = &aligned_[static_cast<std::size_t>(2 * near[i] + e) * static_cast<std::size_t>(pc)];
-      for (int j = 0; j < pc; ++j) out[j] += wi * a[j];
-      delay[static_cast<std::size_t>(e)] += wi * onset_[static_cast<std::size_t>(2 * near[i] + e)];
+      wi[terms] = w[i] / sum;
+      a[terms++] = &aligned_[static_cast<std::size_t>(2 * near[i] + e) * static_cast<std::size_t>(pc)];
+      delay[static_cast<std::size_t>(e)] += wi[terms - 1] * onset_[static_cast<std::size_t>(2 * near[i] + e)];
     }
+    // Σ w_i a_i summed from 0 in the order of the terms, one pass over the filter (each bin in a register)
+    if (terms == 1)
+      for (int j = 0; j < pc; ++j) out[j] = 0.0f + wi[0] * a[0][j];
+    else if (terms == 2)
+      for (int j = 0; j < pc; ++j) out[j] = 0.0f + wi[0] * a[0][j] + wi[1] * a[1][j];
+    else
+      for (int j = 0; j < pc; ++j) out[j] = 0.0f + wi[0] * a[0][j] + wi[1] * a[1][j] + wi[2] * a[2][j];
   }
 }
 
@@ -236,7 +294,7 @@ void BinauralRenderer::render_direct(Slot& s, const float* in, float* const* out
   std::memcpy(hist + history_length_ - n, in, sizeof(float) * static_cast<std::size_t>(n));
   bool crossfade = false;
   if (s.fresh) {  // a new source: its filter at once, no ramp from the last one's
-    filter_for(s.u, s.filter[static_cast<std::size_t>(s.cur)], s.delay_to);
+    filter_for(s.u, s.filter[static_cast<std::size_t>(s.cur)], s.delay_to, s.nearest);
     s.delay = s.delay_to;
     s.u_filter = s.u;
     for (int e = 0; e < 2; ++e) {
@@ -245,7 +303,7 @@ void BinauralRenderer::render_direct(Slot& s, const float* in, float* const* out
     }
     s.fresh = false;
   } else if (s.u[0] != s.u_filter[0] || s.u[1] != s.u_filter[1] || s.u[2] != s.u_filter[2]) {
-    filter_for(s.u, s.filter[static_cast<std::size_t>(1 - s.cur)], s.delay_to);
+    filter_for(s.u, s.filter[static_cast<std::size_t>(1 - s.cur)], s.delay_to, s.nearest);
     s.u_filter = s.u;
     crossfade = true;
   }
@@ -256,35 +314,45 @@ void BinauralRenderer::render_direct(Slot& s, const float* in, float* const* out
     // x_e[i] = x(t_i − d_i), d_i ramped from the last block's delay to this one's, by 4-point
     // cubic Hermite (Catmull–Rom) interpolation between the four samples round t_i − d_i.
     const float d0 = s.delay[ue], dd = (s.delay_to[ue] - d0) / static_cast<float>(n);
+    float* frac = frac_.data();
+    int* whole = whole_.data();
     for (int i = 0; i < n; ++i) {
       const float pos = static_cast<float>(newest - (n - 1 - i)) - (d0 + dd * static_cast<float>(i + 1));
-      const int k = static_cast<int>(std::floor(pos));
-      const float t = pos - static_cast<float>(k);
-      const float xm = hist[k - 1], x0 = hist[k], x1 = hist[k + 1], x2 = hist[k + 2];
-      delayed_[static_cast<std::size_t>(i)] =
-          x0 + t * (0.5f * (x1 - xm) +
-                    t * (xm - 2.5f * x0 + 2.0f * x1 - 0.5f * x2 + t * (1.5f * (x0 - x1) + 0.5f * (x2 - xm))));
+      whole[i] = static_cast<int>(std::floor(pos));
+      frac[i] = pos - static_cast<float>(whole[i]);
+    }
+    // The read position less i is constant over runs of the block (the delay moves by a fraction of a
+    // sample per block, so one run or two): each run reads consecutive samples, and vectorises.
+    for (int i0 = 0; i0 < n;) {
+      const int off = whole[i0] - i0;
+      int i1 = i0 + 1;
+      while (i1 < n && whole[i1] - i1 == off) ++i1;
+      const float* __restrict h = hist + off;
+      float* __restrict x = delayed_.data();
+      for (int i = i0; i < i1; ++i) {
+        const float t = frac[i];
+        const float xm = h[i - 1], x0 = h[i], x1 = h[i + 1], x2 = h[i + 2];
+        x[i] = x0 + t * (0.5f * (x1 - xm) +
+                         t * (xm - 2.5f * x0 + 2.0f * x1 - 0.5f * x2 + t * (1.5f * (x0 - x1) + 0.5f * (x2 - xm))));
+      }
+      i0 = i1;
     }
     std::memcpy(time_, s.last[ue].data(), sizeof(float) * static_cast<std::size_t>(n));
     std::memcpy(time_ + n, delayed_.data(), sizeof(float) * static_cast<std::size_t>(n));
     std::memcpy(s.last[ue].data(), delayed_.data(), sizeof(float) * static_cast<std::size_t>(n));
     fftwf_execute_dft_r2c(static_cast<fftwf_plan>(forward_), time_, reinterpret_cast<fftwf_complex*>(spectrum_));
-    std::memcpy(&s.fdl[ue][static_cast<std::size_t>(s.fdl_at * cb)], spectrum_,
-                sizeof(float) * static_cast<std::size_t>(cb));
+    split(spectrum_, &s.fdl[ue][static_cast<std::size_t>(s.fdl_at * cb)], bins_);
     const int passes = crossfade ? 2 : 1;
     for (int pass = 0; pass < passes; ++pass) {
       float* acc = pass == 0 ? accum_ : accum2_;
+      float* sum = split_.data();
       const float* filter = s.filter[static_cast<std::size_t>(pass == 0 ? s.cur : 1 - s.cur)][ue].data();
-      std::fill(acc, acc + cb, 0.0f);
+      std::fill(sum, sum + cb, 0.0f);
       for (int p = 0; p < direct_partitions_; ++p) {
         const int at = (s.fdl_at - p + direct_partitions_) % direct_partitions_;
-        const float* x = &s.fdl[ue][static_cast<std::size_t>(at * cb)];
-        const float* h = filter + p * cb;
-        for (int i = 0; i < cb; i += 2) {
-          acc[i] += x[i] * h[i] - x[i + 1] * h[i + 1];
-          acc[i + 1] += x[i] * h[i + 1] + x[i + 1] * h[i];
-        }
+        multiply_add(sum, &s.fdl[ue][static_cast<std::size_t>(at * cb)], filter + p * cb, bins_);
       }
+      interleave(sum, acc, bins_);
       fftwf_execute_dft_c2r(static_cast<fftwf_plan>(inverse_), reinterpret_cast<fftwf_complex*>(acc),
                             pass == 0 ? time_ : time2_);
     }
@@ -326,21 +394,18 @@ void BinauralRenderer::finish(float* const* bus, float* const* out, int frames) 
     std::memcpy(hist + block_, bus[k], sizeof(float) * static_cast<std::size_t>(block_));
     std::memcpy(time_, hist, sizeof(float) * static_cast<std::size_t>(n2));
     fftwf_execute_dft_r2c(static_cast<fftwf_plan>(forward_), time_, reinterpret_cast<fftwf_complex*>(spectrum_));
-    std::memcpy(&fdl_[static_cast<std::size_t>((k * partitions_ + slot_) * cb)], spectrum_,
-                sizeof(float) * static_cast<std::size_t>(cb));
+    split(spectrum_, &fdl_[static_cast<std::size_t>((k * partitions_ + slot_) * cb)], bins_);
   }
   for (int e = 0; e < 2; ++e) {
-    std::fill(accum_, accum_ + cb, 0.0f);
+    float* sum = split_.data();
+    std::fill(sum, sum + cb, 0.0f);
     for (int k = 0; k < channels_; ++k)
       for (int p = 0; p < partitions_; ++p) {
         const int s = (slot_ - p + partitions_) % partitions_;
-        const float* x = &fdl_[static_cast<std::size_t>((k * partitions_ + s) * cb)];
-        const float* hf = &filters_[static_cast<std::size_t>(((k * 2 + e) * partitions_ + p) * cb)];
-        for (int i = 0; i < cb; i += 2) {
-          accum_[i] += x[i] * hf[i] - x[i + 1] * hf[i + 1];
-          accum_[i + 1] += x[i] * hf[i + 1] + x[i + 1] * hf[i];
-        }
+        multiply_add(sum, &fdl_[static_cast<std::size_t>((k * partitions_ + s) * cb)],
+                     &filters_[static_cast<std::size_t>(((k * 2 + e) * partitions_ + p) * cb)], bins_);
       }
+    interleave(sum, accum_, bins_);
     fftwf_execute_dft_c2r(static_cast<fftwf_plan>(inverse_), reinterpret_cast<fftwf_complex*>(accum_), time_);
     std::memcpy(out[e], time_ + block_,
                 sizeof(float) * static_cast<std::size_t>(block_));  // overlap-save: the valid half

@@ -64,15 +64,17 @@ class BinauralRenderer final : public AmbisonicEncoder {
     bool fresh = false, changed = false;
     int idle = 1 << 20;  // blocks since direct() last named the slot; rendered while < the tail
     int cur = 0;         // which of filter[] is current
+    int nearest = -1;    // the measurement nearest the last filter's direction (where the next search starts)
     int fdl_at = 0;
     Vec u{1, 0, 0}, u_filter{2, 0, 0};                        // the direction given, and the one filter[cur] is for
     std::array<float, 2> delay{0, 0}, delay_to{0, 0};         // the ears' delays (samples): last block's, this one's
     std::vector<float> input;                                 // the last history_ samples of the slot's channel
     std::array<std::vector<float>, 2> last;                   // each ear's delayed previous block
-    std::array<std::vector<float>, 2> fdl;                    // each ear: partitions × 2(B+1)
+    std::array<std::vector<float>, 2> fdl;                    // each ear: partitions × 2(B+1), split
     std::array<std::array<std::vector<float>, 2>, 2> filter;  // [which][ear]: partitions × 2(B+1)
   };
-  void filter_for(const Vec& u, std::array<std::vector<float>, 2>& f, std::array<float, 2>& delay) const noexcept;
+  void filter_for(const Vec& u, std::array<std::vector<float>, 2>& f, std::array<float, 2>& delay,
+                  int& nearest) const noexcept;
   void render_direct(Slot& s, const float* in, float* const* out) noexcept;
 
   int block_, bins_, partitions_ = 0, hrir_length_ = 0, channels_, slot_ = 0;
@@ -84,15 +86,18 @@ class BinauralRenderer final : public AmbisonicEncoder {
   float* accum2_ = nullptr;     // 2 (B+1): the direct path's second filter
   float* time2_ = nullptr;      // 2B
   std::vector<float> history_;  // channels × 2B: previous and current block
-  std::vector<float> filters_;  // channels × 2 ears × partitions × 2(B+1)
-  std::vector<float> fdl_;      // channels × partitions × 2(B+1)
+  std::vector<float> split_;    // 2 (B+1): a sum of products, split (B+1 real parts, B+1 imaginary)
+  std::vector<float> filters_;  // channels × 2 ears × partitions × 2(B+1), split (binaural.cpp)
+  std::vector<float> fdl_;      // channels × partitions × 2(B+1), split
   // The direct path.
   int direct_count_ = 0, direct_partitions_ = 0, history_length_ = 0;
   std::vector<Vec> measured_;   // M directions (ADM, unit)
   std::vector<float> onset_;    // M × 2 ears: δ_me in samples
   std::vector<float> aligned_;  // M × 2 ears × direct_partitions_ × 2(B+1): a_me's spectra, 1/(2B) folded in
+  std::vector<int> around_, around_at_;  // each measurement's neighbours within neighbourhood_ (CSR, by index)
   std::vector<Slot> slots_;
-  std::vector<float> delayed_;  // B
+  std::vector<float> delayed_, frac_;  // B: the delayed block; each sample's fractional read position
+  std::vector<int> whole_;             // B: and its whole part
 };
 
 }  // namespace versor::audio
