@@ -22,9 +22,6 @@ constexpr float neighbourhood = 0.4329f;  // 2 sin(12.5°)
 void split(const float* interleaved, float* re, int bins, float divisor = 1.0f) noexcept {
   for (int i = 0; i < bins; ++i) re[i] = interleaved[2 * i] / divisor, re[bins + i] = interleaved[2 * i + 1] / divisor;
 }
-void interleave(const float* re, float* interleaved, int bins) noexcept {
-  for (int i = 0; i < bins; ++i) interleaved[2 * i] = re[i], interleaved[2 * i + 1] = re[bins + i];
-}
 // acc += x · h, bin by bin (complex, split).
 void multiply_add(float* __restrict acc, const float* __restrict x, const float* __restrict h, int bins) noexcept {
   float* __restrict ai = acc + bins;
@@ -133,12 +130,16 @@ BinauralRenderer::BinauralRenderer(int order, const std::string& path, float sam
   const int n2 = 2 * block_, cb = 2 * bins_;
   time_ = fftwf_alloc_real(static_cast<std::size_t>(n2));
   spectrum_ = reinterpret_cast<float*>(fftwf_alloc_complex(static_cast<std::size_t>(bins_)));
-  accum_ = reinterpret_cast<float*>(fftwf_alloc_complex(static_cast<std::size_t>(bins_)));
+  pair_in_ = reinterpret_cast<float*>(fftwf_alloc_complex(static_cast<std::size_t>(n2)));
+  pair_out_ = reinterpret_cast<float*>(fftwf_alloc_complex(static_cast<std::size_t>(n2)));
   // FFTW_ESTIMATE: the plan comes from FFTW's model, not from timing trials as with FFTW_MEASURE, so
   // every run rounds alike and gives the same bytes (the stage's CPU time: 0.046 s per 10 s against
   // 0.040 s measured; docs/audio.md, Speed).
   forward_ = fftwf_plan_dft_r2c_1d(n2, time_, reinterpret_cast<fftwf_complex*>(spectrum_), FFTW_ESTIMATE);
-  inverse_ = fftwf_plan_dft_c2r_1d(n2, reinterpret_cast<fftwf_complex*>(accum_), time_, FFTW_ESTIMATE);
+  auto* zi = reinterpret_cast<fftwf_complex*>(pair_in_);
+  auto* zo = reinterpret_cast<fftwf_complex*>(pair_out_);
+  pair_forward_ = fftwf_plan_dft_1d(n2, zi, zo, FFTW_FORWARD, FFTW_ESTIMATE);
+  pair_inverse_ = fftwf_plan_dft_1d(n2, zi, zo, FFTW_BACKWARD, FFTW_ESTIMATE);
   filters_.assign(static_cast<std::size_t>(channels_ * 2 * partitions_ * cb), 0.0f);
   std::vector<float> f(static_cast<std::size_t>(partitions_ * block_));
   for (int k = 0; k < channels_; ++k)
@@ -159,11 +160,11 @@ BinauralRenderer::BinauralRenderer(int order, const std::string& path, float sam
       }
     }
   history_.assign(static_cast<std::size_t>(channels_ * n2), 0.0f);
-  split_.assign(static_cast<std::size_t>(cb), 0.0f);
+  split_.assign(static_cast<std::size_t>(4 * cb), 0.0f);
+  valid_.assign(static_cast<std::size_t>(4 * block_), 0.0f);
   fdl_.assign(static_cast<std::size_t>(channels_ * partitions_ * cb), 0.0f);
   direct_count_ = direct_sources;
   if (direct_count_ == 0) return;
-  accum2_ = reinterpret_cast<float*>(fftwf_alloc_complex(static_cast<std::size_t>(bins_)));
   time2_ = fftwf_alloc_real(static_cast<std::size_t>(n2));
   direct_partitions_ = (aligned_length + block_ - 1) / block_;
   const int pc = direct_partitions_ * cb;
@@ -337,32 +338,40 @@ void BinauralRenderer::render_direct(Slot& s, const float* in, float* const* out
       }
       i0 = i1;
     }
-    std::memcpy(time_, s.last[ue].data(), sizeof(float) * static_cast<std::size_t>(n));
-    std::memcpy(time_ + n, delayed_.data(), sizeof(float) * static_cast<std::size_t>(n));
+    float* block = e == 0 ? time_ : time2_;  // [the last delayed block, this one]
+    std::memcpy(block, s.last[ue].data(), sizeof(float) * static_cast<std::size_t>(n));
+    std::memcpy(block + n, delayed_.data(), sizeof(float) * static_cast<std::size_t>(n));
     std::memcpy(s.last[ue].data(), delayed_.data(), sizeof(float) * static_cast<std::size_t>(n));
-    fftwf_execute_dft_r2c(static_cast<fftwf_plan>(forward_), time_, reinterpret_cast<fftwf_complex*>(spectrum_));
-    split(spectrum_, &s.fdl[ue][static_cast<std::size_t>(s.fdl_at * cb)], bins_);
-    const int passes = crossfade ? 2 : 1;
-    for (int pass = 0; pass < passes; ++pass) {
-      float* acc = pass == 0 ? accum_ : accum2_;
-      float* sum = split_.data();
+  }
+  const auto at_now = static_cast<std::size_t>(s.fdl_at * cb);
+  forward_pair(time_, time2_, &s.fdl[0][at_now], &s.fdl[1][at_now]);
+  // The sums of products with the current filter (and the new one, crossfading), per ear; then
+  // both ears' blocks through one inverse FFT per filter.
+  const int passes = crossfade ? 2 : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    for (int e = 0; e < 2; ++e) {
+      const auto ue = static_cast<std::size_t>(e);
+      float* sum = &split_[static_cast<std::size_t>((2 * pass + e) * cb)];
       const float* filter = s.filter[static_cast<std::size_t>(pass == 0 ? s.cur : 1 - s.cur)][ue].data();
       std::fill(sum, sum + cb, 0.0f);
       for (int p = 0; p < direct_partitions_; ++p) {
         const int at = (s.fdl_at - p + direct_partitions_) % direct_partitions_;
         multiply_add(sum, &s.fdl[ue][static_cast<std::size_t>(at * cb)], filter + p * cb, bins_);
       }
-      interleave(sum, acc, bins_);
-      fftwf_execute_dft_c2r(static_cast<fftwf_plan>(inverse_), reinterpret_cast<fftwf_complex*>(acc),
-                            pass == 0 ? time_ : time2_);
     }
+    const auto q = static_cast<std::size_t>(2 * pass);
+    inverse_pair(&split_[q * cb], &split_[(q + 1) * cb], &valid_[q * n], &valid_[(q + 1) * n]);
+  }
+  for (int e = 0; e < 2; ++e) {
     float* o = out[e];
+    const float* y = &valid_[static_cast<std::size_t>(e * n)];  // the current filter's
+    const float* y2 = &valid_[static_cast<std::size_t>((2 + e) * n)];  // the new one's
     if (!crossfade) {
-      for (int i = 0; i < n; ++i) o[i] += time_[n + i];
+      for (int i = 0; i < n; ++i) o[i] += y[i];
     } else {  // from the last filter to the new one across the block
       for (int i = 0; i < n; ++i) {
         const float a = static_cast<float>(i + 1) / static_cast<float>(n);
-        o[i] += time_[n + i] + a * (time2_[n + i] - time_[n + i]);
+        o[i] += y[i] + a * (y2[i] - y[i]);
       }
     }
   }
@@ -371,13 +380,47 @@ void BinauralRenderer::render_direct(Slot& s, const float* in, float* const* out
 }
 
 BinauralRenderer::~BinauralRenderer() {
-  if (forward_) fftwf_destroy_plan(static_cast<fftwf_plan>(forward_));
-  if (inverse_) fftwf_destroy_plan(static_cast<fftwf_plan>(inverse_));
+  for (void* plan : {forward_, pair_forward_, pair_inverse_})
+    if (plan) fftwf_destroy_plan(static_cast<fftwf_plan>(plan));
   fftwf_free(time_);
   fftwf_free(spectrum_);
-  fftwf_free(accum_);
-  fftwf_free(accum2_);
+  fftwf_free(pair_in_);
+  fftwf_free(pair_out_);
   fftwf_free(time2_);
+}
+
+// Two real blocks a, b of 2B through one complex FFT of z = a + i b, and their half spectra (split)
+// out of it: A_k = (Z_k + conj Z_{N−k}) / 2, B_k = (Z_k − conj Z_{N−k}) / 2i (N = 2B, k ≤ B). One
+// complex FFT of N costs less than two real ones here (FFTW: ~210 ns against 2 × ~275).
+void BinauralRenderer::forward_pair(const float* a, const float* b, float* fa, float* fb) noexcept {
+  const int n2 = 2 * block_;
+  for (int i = 0; i < n2; ++i) pair_in_[2 * i] = a[i], pair_in_[2 * i + 1] = b ? b[i] : 0.0f;
+  fftwf_execute(static_cast<fftwf_plan>(pair_forward_));
+  const float* z = pair_out_;
+  for (int k = 0; k < bins_; ++k) {
+    const int m = k == 0 ? 0 : n2 - k;
+    const float zr = z[2 * k], zi = z[2 * k + 1], mr = z[2 * m], mi = z[2 * m + 1];
+    fa[k] = 0.5f * (zr + mr), fa[bins_ + k] = 0.5f * (zi - mi);
+    if (fb) fb[k] = 0.5f * (zi + mi), fb[bins_ + k] = 0.5f * (mr - zr);
+  }
+}
+
+// The inverse: two half spectra (split, Hermitian) through one complex inverse FFT of
+// Z_k = A_k + i B_k, Z_{N−k} = conj A_k + i conj B_k, whose real and imaginary parts are a and b
+// (unnormalised, as FFTW's c2r; the imaginary parts of bins 0 and B are taken as 0, as c2r does);
+// the valid half of each (overlap-save: samples B … 2B − 1) into va, vb.
+void BinauralRenderer::inverse_pair(const float* fa, const float* fb, float* va, float* vb) noexcept {
+  const int n2 = 2 * block_;
+  float* z = pair_in_;
+  for (int k = 0; k < bins_; ++k) {
+    const bool edge = k == 0 || k == block_;
+    const float ar = fa[k], ai = edge ? 0.0f : fa[bins_ + k], br = fb[k], bi = edge ? 0.0f : fb[bins_ + k];
+    z[2 * k] = ar - bi, z[2 * k + 1] = ai + br;
+    if (!edge) z[2 * (n2 - k)] = ar + bi, z[2 * (n2 - k) + 1] = br - ai;
+  }
+  fftwf_execute(static_cast<fftwf_plan>(pair_inverse_));
+  const float* y = pair_out_ + 2 * block_;
+  for (int i = 0; i < block_; ++i) va[i] = y[2 * i], vb[i] = y[2 * i + 1];
 }
 
 void BinauralRenderer::finish(float* const* bus, float* const* out, int frames) noexcept {
@@ -387,17 +430,21 @@ void BinauralRenderer::finish(float* const* bus, float* const* out, int frames) 
   }
   const int n2 = 2 * block_, cb = 2 * bins_;
   slot_ = (slot_ + 1) % partitions_;
-  // Spectra of [previous block, this block] per channel into the frequency delay line.
+  // Spectra of [previous block, this block] per channel into the frequency delay line, two
+  // channels an FFT.
   for (int k = 0; k < channels_; ++k) {
     float* hist = &history_[static_cast<std::size_t>(k * n2)];
     std::memmove(hist, hist + block_, sizeof(float) * static_cast<std::size_t>(block_));
     std::memcpy(hist + block_, bus[k], sizeof(float) * static_cast<std::size_t>(block_));
-    std::memcpy(time_, hist, sizeof(float) * static_cast<std::size_t>(n2));
-    fftwf_execute_dft_r2c(static_cast<fftwf_plan>(forward_), time_, reinterpret_cast<fftwf_complex*>(spectrum_));
-    split(spectrum_, &fdl_[static_cast<std::size_t>((k * partitions_ + slot_) * cb)], bins_);
+  }
+  for (int k = 0; k < channels_; k += 2) {
+    const bool two = k + 1 < channels_;  // an odd count: the last one with silence beside it
+    const auto h = [&](int c) { return &history_[static_cast<std::size_t>(c * n2)]; };
+    const auto f = [&](int c) { return &fdl_[static_cast<std::size_t>((c * partitions_ + slot_) * cb)]; };
+    forward_pair(h(k), two ? h(k + 1) : nullptr, f(k), two ? f(k + 1) : nullptr);
   }
   for (int e = 0; e < 2; ++e) {
-    float* sum = split_.data();
+    float* sum = &split_[static_cast<std::size_t>(e * cb)];
     std::fill(sum, sum + cb, 0.0f);
     for (int k = 0; k < channels_; ++k)
       for (int p = 0; p < partitions_; ++p) {
@@ -405,11 +452,8 @@ void BinauralRenderer::finish(float* const* bus, float* const* out, int frames) 
         multiply_add(sum, &fdl_[static_cast<std::size_t>((k * partitions_ + s) * cb)],
                      &filters_[static_cast<std::size_t>(((k * 2 + e) * partitions_ + p) * cb)], bins_);
       }
-    interleave(sum, accum_, bins_);
-    fftwf_execute_dft_c2r(static_cast<fftwf_plan>(inverse_), reinterpret_cast<fftwf_complex*>(accum_), time_);
-    std::memcpy(out[e], time_ + block_,
-                sizeof(float) * static_cast<std::size_t>(block_));  // overlap-save: the valid half
   }
+  inverse_pair(split_.data(), &split_[static_cast<std::size_t>(cb)], out[0], out[1]);
   // The direct slots in use, and those whose source left within the tail (still ringing).
   for (int k = 0; k < direct_count_; ++k) {
     Slot& sl = slots_[static_cast<std::size_t>(k)];

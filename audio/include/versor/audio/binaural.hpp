@@ -76,17 +76,21 @@ class BinauralRenderer final : public AmbisonicEncoder {
   void filter_for(const Vec& u, std::array<std::vector<float>, 2>& f, std::array<float, 2>& delay,
                   int& nearest) const noexcept;
   void render_direct(Slot& s, const float* in, float* const* out) noexcept;
+  void forward_pair(const float* a, const float* b, float* fa, float* fb) noexcept;  // b, fb may be null
+  void inverse_pair(const float* fa, const float* fb, float* va, float* vb) noexcept;
 
   int block_, bins_, partitions_ = 0, hrir_length_ = 0, channels_, slot_ = 0;
-  void* forward_ = nullptr;  // fftwf_plan
-  void* inverse_ = nullptr;
-  float* time_ = nullptr;       // 2B, fftwf_malloc
-  float* spectrum_ = nullptr;   // 2 (B+1) interleaved complex
-  float* accum_ = nullptr;      // 2 (B+1)
-  float* accum2_ = nullptr;     // 2 (B+1): the direct path's second filter
-  float* time2_ = nullptr;      // 2B
+  void* forward_ = nullptr;       // fftwf_plan: real, 2B (set-up)
+  void* pair_forward_ = nullptr;  // complex, 2B, pair_in_ → pair_out_ (two real blocks at once)
+  void* pair_inverse_ = nullptr;
+  float* time_ = nullptr;         // 2B, fftwf_malloc
+  float* spectrum_ = nullptr;     // 2 (B+1) interleaved complex
+  float* time2_ = nullptr;        // 2B
+  float* pair_in_ = nullptr;      // 2B complex
+  float* pair_out_ = nullptr;     // 2B complex
   std::vector<float> history_;  // channels × 2B: previous and current block
-  std::vector<float> split_;    // 2 (B+1): a sum of products, split (B+1 real parts, B+1 imaginary)
+  std::vector<float> split_;    // 4 × 2 (B+1): sums of products, split (B+1 real parts, B+1 imaginary)
+  std::vector<float> valid_;    // 4 × B: the direct path's output blocks (2 ears × 2 filters)
   std::vector<float> filters_;  // channels × 2 ears × partitions × 2(B+1), split (binaural.cpp)
   std::vector<float> fdl_;      // channels × partitions × 2(B+1), split
   // The direct path.
