@@ -22,17 +22,39 @@ constexpr float neighbourhood = 0.4329f;  // 2 sin(12.5°)
 void split(const float* interleaved, float* re, int bins, float divisor = 1.0f) noexcept {
   for (int i = 0; i < bins; ++i) re[i] = interleaved[2 * i] / divisor, re[bins + i] = interleaved[2 * i + 1] / divisor;
 }
-// acc += x · h, bin by bin (complex, split).
-void multiply_add(float* __restrict acc, const float* __restrict x, const float* __restrict h, int bins) noexcept {
+// acc += Σ_j x_j · h_j for T terms, bin by bin (complex, split), each bin's sum in a register
+// across the terms and added in their order (the same sums as T passes, a quarter of the stores).
+template <int T>
+void multiply_add(float* __restrict acc, const float* const* x, const float* const* h, int bins) noexcept {
   float* __restrict ai = acc + bins;
-  const float* __restrict xi = x + bins;
-  const float* __restrict hi = h + bins;
   for (int i = 0; i < bins; ++i) {
-    const float xr = x[i], xm = xi[i], hr = h[i], hm = hi[i];
-    acc[i] += xr * hr - xm * hm;
-    ai[i] += xr * hm + xm * hr;
+    float re = acc[i], im = ai[i];
+    for (int j = 0; j < T; ++j) {
+      const float xr = x[j][i], xm = x[j][bins + i], hr = h[j][i], hm = h[j][bins + i];
+      re += xr * hr - xm * hm;
+      im += xr * hm + xm * hr;
+    }
+    acc[i] = re, ai[i] = im;
   }
 }
+// Terms gathered four at a time.
+struct Products {
+  float* acc;
+  int bins, n = 0;
+  const float* x[4] = {};
+  const float* h[4] = {};
+  void add(const float* xs, const float* hs) noexcept {
+    x[n] = xs, h[n] = hs;
+    if (++n == 4) flush();
+  }
+  void flush() noexcept {
+    if (n == 4) multiply_add<4>(acc, x, h, bins);
+    else if (n == 3) multiply_add<3>(acc, x, h, bins);
+    else if (n == 2) multiply_add<2>(acc, x, h, bins);
+    else if (n == 1) multiply_add<1>(acc, x, h, bins);
+    n = 0;
+  }
+};
 std::string mysofa_reason(int err) {
   switch (err) {
     case MYSOFA_INVALID_FORMAT:
@@ -354,10 +376,12 @@ void BinauralRenderer::render_direct(Slot& s, const float* in, float* const* out
       float* sum = &split_[static_cast<std::size_t>((2 * pass + e) * cb)];
       const float* filter = s.filter[static_cast<std::size_t>(pass == 0 ? s.cur : 1 - s.cur)][ue].data();
       std::fill(sum, sum + cb, 0.0f);
+      Products sp{sum, bins_};
       for (int p = 0; p < direct_partitions_; ++p) {
         const int at = (s.fdl_at - p + direct_partitions_) % direct_partitions_;
-        multiply_add(sum, &s.fdl[ue][static_cast<std::size_t>(at * cb)], filter + p * cb, bins_);
+        sp.add(&s.fdl[ue][static_cast<std::size_t>(at * cb)], filter + p * cb);
       }
+      sp.flush();
     }
     const auto q = static_cast<std::size_t>(2 * pass);
     inverse_pair(&split_[q * cb], &split_[(q + 1) * cb], &valid_[q * n], &valid_[(q + 1) * n]);
@@ -446,12 +470,14 @@ void BinauralRenderer::finish(float* const* bus, float* const* out, int frames) 
   for (int e = 0; e < 2; ++e) {
     float* sum = &split_[static_cast<std::size_t>(e * cb)];
     std::fill(sum, sum + cb, 0.0f);
+    Products sp{sum, bins_};
     for (int k = 0; k < channels_; ++k)
       for (int p = 0; p < partitions_; ++p) {
         const int s = (slot_ - p + partitions_) % partitions_;
-        multiply_add(sum, &fdl_[static_cast<std::size_t>((k * partitions_ + s) * cb)],
-                     &filters_[static_cast<std::size_t>(((k * 2 + e) * partitions_ + p) * cb)], bins_);
+        sp.add(&fdl_[static_cast<std::size_t>((k * partitions_ + s) * cb)],
+               &filters_[static_cast<std::size_t>(((k * 2 + e) * partitions_ + p) * cb)]);
       }
+    sp.flush();
   }
   inverse_pair(split_.data(), &split_[static_cast<std::size_t>(cb)], out[0], out[1]);
   // The direct slots in use, and those whose source left within the tail (still ringing).
