@@ -266,7 +266,7 @@ void Engine::assign_direct(int frames) noexcept {
   }
 }
 
-int Engine::direct_reach(const Slot& s, int* ch) const noexcept {
+int Engine::direct_reach_held(const Slot& s, int* ch) const noexcept {
   if (mixed_ == spatialiser_->bus_channels()) return 0;  // mixed with the rest
   int n = 0;
   if (s.direct >= 0) ch[n++] = spatialiser_->direct_channel(s.direct);

@@ -127,7 +127,10 @@ class Engine {
   void assign_direct(int frames) noexcept;
   void release_direct(Slot& s) noexcept;
   // The direct channels (beyond the mixed_ first) voice s reaches this segment, into ch[2]; their count.
-  int direct_reach(const Slot& s, int* ch) const noexcept;
+  int direct_reach(const Slot& s, int* ch) const noexcept {
+    return s.direct < 0 && s.direct_left < 0 ? 0 : direct_reach_held(s, ch);  // most voices: none
+  }
+  int direct_reach_held(const Slot& s, int* ch) const noexcept;
 
   EngineConfig config_;
   std::unique_ptr<Spatialiser> spatialiser_;
