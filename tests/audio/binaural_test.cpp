@@ -252,7 +252,8 @@ double high_band_db(const std::vector<float>& x) {
 // A 500 Hz sine circling the head at 2 m once a second (a direct path, its filter and delays
 // changing every block): its energy above 5 kHz stays below −85 dB of the total, where a click
 // at the block boundaries would put it (measured: −101.7 dB crossfaded and with the delays ramped;
-// −64.8 dB switching filters at block boundaries, −56.7 dB stepping the delays; −137.8 held still).
+// −64.8 dB switching filters at block boundaries, −56.7 dB stepping the delays; −135.1 held still,
+// −137.8 before the ears went through the FFT in pairs: rounding).
 TEST(Binaural, AMovingSourceGlidesFromFilterToFilter) {
   auto render = [](bool moving) {
     va::Engine e({.max_voices = 2, .distance = {va::DistanceLaw::none}, .propagation_delay = false},

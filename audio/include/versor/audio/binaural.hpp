@@ -6,7 +6,8 @@
 // convolution are linear, so they are folded at set-up into one filter per (ACN channel k, ear e):
 //   F_ke = Σ_v D_vk · h_ve,   ear_e = Σ_k F_ke ∗ bus_k
 // by uniformly-partitioned overlap-save convolution (FFTW, FFT size 2B for blocks of B, a frequency
-// delay line per channel). Its cost depends on the order and the HRIR length, never on the voices;
+// delay line per channel; two real blocks a complex FFT, spectra kept split into real and imaginary
+// parts). Its cost depends on the order and the HRIR length, never on the voices;
 // but an order-3 decode blurs the interaural cues (at 90°: ITD 0.51 ms, ILD 15.8 dB against the
 // KEMAR set's own 0.72 ms, 11.8 dB; docs/audio.md).
 //
@@ -14,7 +15,8 @@
 // bus channel carrying one source alone, rendered with the HRIRs themselves. At set-up every
 // measured pair is split into its onset delay δ_me (the first sample reaching 10 % of its peak, less
 // 8) and the response from there, a_me, kept as partitioned spectra. For a direction u the three
-// nearest measurements m_i (chord distances θ_1 ≤ θ_2 ≤ θ_3 ≤ θ_4) are weighted
+// nearest measurements m_i (chord distances θ_1 ≤ θ_2 ≤ θ_3 ≤ θ_4; searched among the last nearest's
+// neighbours when the triangle inequality proves that finds them, else among all) are weighted
 //   w_i ∝ 1/θ_i − 1/θ_4      (continuous as u moves, and the measurement itself where u is one),
 // the aligned responses and the delays interpolated apart (Σ w_i a, Σ w_i δ, so two onsets never
 // comb), the delay applied by a 4-point cubic Hermite (Catmull–Rom) fractional delay ramped
