@@ -210,11 +210,14 @@ int main(int argc, char** argv) {
   // ns per voice-sample, and the share of the FMA peak it reaches: the work counted is the model's
   // 18 vector operations per voice-sample for the retarded sine (13 for the sine, 5 for its time,
   // phase and amplitude) plus 2 per bus channel (the ramped gain, the sum), every one counted as an
-  // FMA slot; the peak is 2 FMA pipes × the lanes of the loops' instruction set × the clock.
+  // FMA slot; the peak is 2 FMA pipes × the lanes of the loops' instruction set × the clock. Binaural's
+  // voices mix the bed's channels only (its direct channels are mixed by the 8 voices holding them alone).
   const double voice_samples = static_cast<double>(voice_count) * rendered_seconds * sample_rate;
   const double ghz = benchmark::CPUInfo::Get().cycles_per_second / 1e9;
   const auto isa = versor::ga::chosen_isa();  // the engines' (EngineConfig::isa unset)
   const double peak = ghz * 2 * lanes(isa);  // FMA-slot operations per ns
+  const int bed_order = std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3;
+  const int bed = (bed_order + 1) * (bed_order + 1);
   std::printf("\n%s, per-sample loops on %s (%d float lanes; VERSOR_ISA to choose), %.2f GHz: FMA peak %.0f "
               "operations/ns\n",
               build_isa, versor::ga::isa_name(isa), lanes(isa), ghz, peak);
@@ -231,8 +234,8 @@ int main(int argc, char** argv) {
   };
   row("stereo", std::string("render/stereo").append(n), 0.4, 2);
   row("vbap8 (octagon)", std::string("render/vbap8").append(n), 10.0, 8);
-  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 0.7, 16);
-  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, 24);
+  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 0.7, bed);
+  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, bed);
   row("binaural extra (the stage alone)", "binaural_bus/0", 0.5, 0);
   row("binaural extra, 8 moving direct", "binaural_bus/8", 0.5, 0);
   std::printf(
