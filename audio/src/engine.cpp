@@ -357,13 +357,13 @@ void Engine::render(int offset, int n) noexcept {
       sig = delayed;
     } else {
       if (voice.active()) {
-        voice.process_block(mono, n);
+        kernels_->render_voice(voice, mono, n);
       } else {
         for (int i = 0; i < n; ++i) mono[i] = 0.0f;
         s.tail -= n;
       }
       if (config_.propagation_delay) {
-        s.delay.process_block(mono, delayed, n, s.tau, tau);
+        kernels_->render_delay(s.delay, mono, delayed, n, s.tau, tau);
         sig = delayed;
       }
     }

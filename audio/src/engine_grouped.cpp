@@ -125,12 +125,12 @@ void Engine::render_grouped(int offset, int n) noexcept {
     } else {
       float* to = config_.propagation_delay ? mono : row;
       if (voice.active()) {
-        voice.process_block(to, n);
+        kernels_->render_voice(voice, to, n);
       } else {
         for (int j = 0; j < n; ++j) to[j] = 0.0f;
         s.tail -= n;
       }
-      if (config_.propagation_delay) s.delay.process_block(mono, row, n, s.tau, tau);
+      if (config_.propagation_delay) kernels_->render_delay(s.delay, mono, row, n, s.tau, tau);
       int bad = 0;  // x - x is 0 for every finite x, NaN for NaN and ±inf (an OR reduction vectorises)
       for (int j = 0; j < n; ++j) bad |= !(row[j] - row[j] == 0.0f);
       finite = bad == 0;

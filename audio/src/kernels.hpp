@@ -1,12 +1,14 @@
-// The audio engine's per-sample loops — the retarded sine and the grouped mix, two thirds of a
-// 1,024-voice render — compiled once per instruction set (emission_render.cpp and voice_mix.cpp, each
-// built three times: -march=x86-64-v4, x86-64-v3 and x86-64, into the namespaces isa_avx512, isa_avx2
+// The audio engine's per-sample loops — the retarded sine, the other voices' blocks and the grouped
+// mix, nearly all of a render — compiled once per instruction set (emission_render.cpp,
+// voice_render.cpp, delay_render.cpp and voice_mix.cpp, each built three times: -march=x86-64-v4, x86-64-v3 and x86-64, into the namespaces isa_avx512, isa_avx2
 // and isa_scalar), and a table of them per instruction set. The engine takes the table of its config's
 // isa, or of ga::chosen_isa() (the best the CPU has, VERSOR_ISA overriding), so that a portable build
 // still runs the loops on AVX-512 or AVX2 where the CPU has them.
 //
 // The loops:
 //   render_emission: EmissionHistory::render (emission.hpp), the sine heard at retarded time;
+//   render_voice: Voice::process_block (voice.hpp), a voice's block of any waveform but the retarded sine;
+//   render_delay: DelayLine::process_block (delay_line.hpp), such a block through its propagation delay;
 //   mix_rows: a group of voices' blocks, already rendered into rows, summed into the bus with each
 //     voice's gain ramp, bus_c[i] += Σ_r sig_r[i] · (g0_rc + dg_rc · (i + 1)), the rows in order (the
 //     per-voice loop's order of additions, so the same bytes) and (r, c) skipped where g0 = dg = 0, as
@@ -18,7 +20,9 @@
 //     k.mix_rows(bus, nb, rows, stride, count, g0, dg, n);
 #pragma once
 #include <cstdint>
+#include <versor/audio/delay_line.hpp>
 #include <versor/audio/emission.hpp>
+#include <versor/audio/voice.hpp>
 #include <versor/ga/isa.hpp>
 
 namespace versor::audio::detail {
@@ -27,7 +31,9 @@ namespace versor::audio::detail {
   bool render_emission(const EmissionHistory& h, float* __restrict out, std::int64_t now, int n, float tau0,   \
                        float tau1) noexcept;                                                                      \
   void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int rows, const float* g0,          \
-                const float* dg, int n) noexcept;
+                const float* dg, int n) noexcept;                                                                 \
+  void render_voice(Voice& v, float* out, int n) noexcept;                                                    \
+  void render_delay(DelayLine& d, const float* in, float* out, int n, float d0, float d1) noexcept;
 namespace isa_avx512 {
 VERSOR_AUDIO_KERNELS
 }
@@ -43,6 +49,8 @@ struct Kernels {
   ga::Isa isa;
   decltype(&isa_scalar::render_emission) render_emission;
   decltype(&isa_scalar::mix_rows) mix_rows;
+  decltype(&isa_scalar::render_voice) render_voice;
+  decltype(&isa_scalar::render_delay) render_delay;
 };
 
 // The table of one instruction set (which must be supported: ga::isa_supported), and of chosen_isa().
