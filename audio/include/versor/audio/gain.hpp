@@ -22,6 +22,11 @@ namespace versor::audio {
   const float t = static_cast<float>(static_cast<int>(x));
   return t > x ? t - 1.0f : t;
 }
+// The same in double, for |x| < 2³¹ (SSE2 has the packed conversions both ways, and no packed floor).
+[[nodiscard]] inline double floor_small(double x) noexcept {
+  const double t = static_cast<double>(static_cast<int>(x));
+  return t > x ? t - 1.0 : t;
+}
 
 // x rounded to the nearest integer (ties to even) for |x| < 2²²: adding 1.5·2²³ leaves no fraction
 // bits, subtracting it back is exact. Two additions on every target (std::nearbyint is one

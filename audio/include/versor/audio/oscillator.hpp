@@ -54,12 +54,13 @@ class Oscillator {
       phase_ -= std::floor(phase_);
     } else {
       // φ(i) = frac(φ0 + i·inc0 + ½ i(i-1)·dinc) in double and dt(i) = inc0 + i·dinc, each sample
-      // from its index rather than from the one before, so the loop vectorises (one per waveform)
+      // from its index rather than from the one before, so the loop vectorises (one per waveform; the
+      // phases stay far below floor_small's 2³¹)
       const double ph0 = phase_;
       auto run = [&](auto wave) {
         for (int i = 0; i < n; ++i) {
           const double fi = i, f = ph0 + fi * inc0 + 0.5 * fi * (fi - 1.0) * dinc;
-          out[i] = wave(static_cast<float>(f - std::floor(f)), inc0 + static_cast<float>(i) * dinc);
+          out[i] = wave(static_cast<float>(f - floor_small(f)), inc0 + static_cast<float>(i) * dinc);
         }
       };
       switch (wave_) {
@@ -112,13 +113,13 @@ class Oscillator {
   [[nodiscard]] static float square(float p, float dt) noexcept {
     const float naive = p < 0.5f ? 1.0f : -1.0f;
     float q = p + 0.5f;
-    q -= std::floor(q);
+    q -= floor_small(q);
     return naive + poly_blep(p, dt) - poly_blep(q, dt);  // +2 at 0, -2 at ½
   }
   [[nodiscard]] static float triangle(float p, float dt) noexcept {
     const float naive = 1.0f - 4.0f * std::fabs(p - 0.5f);
     float q = p + 0.5f;
-    q -= std::floor(q);
+    q -= floor_small(q);
     const float s = 8.0f * dt;  // slope change per sample: +s at φ = 0, -s at φ = ½
     return naive + s * poly_blamp(p, dt) - s * poly_blamp(q, dt);
   }
