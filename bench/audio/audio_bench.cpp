@@ -4,7 +4,8 @@
 //   stereo (equal-power), vbap8 (octagon), hoa3 (3rd-order AmbiX, 16 channels), binaural (hoa3 +
 //   the binaural stage, its 8 direct paths on the 8 nearest voices), and the binaural stage alone
 //   on a 16-channel bus (binaural_extra_s: its cost does not depend on the voices), with 8 direct
-//   paths on moving sources too (binaural_direct8_extra_s).
+//   paths on moving sources too (binaural_direct8_extra_s); and stereo with every voice FM or a
+//   triangle instead of a sine (stereo-fm, stereo-triangle: through delay lines, as most patches' voices).
 // No flag: the Google Benchmark listing and a summary table against the targets of docs/audio.md (Speed);
 // --summary: the table alone (what `make bench` shows); --json: exactly one JSON object
 // {"voices": 1024, "seconds": 10, "stereo_wall_s": …, "vbap8_wall_s": …, "hoa3_wall_s": …, "binaural_extra_s": …,
@@ -63,7 +64,7 @@ va::Layout octagon() {
 }
 
 std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
-  if (kind == "stereo") return std::make_unique<va::StereoPanner>();
+  if (kind.starts_with("stereo")) return std::make_unique<va::StereoPanner>();
   if (kind == "vbap8") return std::make_unique<va::Vbap>(octagon());
   const int order = std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3;
   if (kind == "hoa3") return std::make_unique<va::AmbisonicEncoder>(order);
@@ -98,7 +99,11 @@ void render(benchmark::State& state, const std::string& kind, int voices) {
                 .command_queue_capacity = voices + 16},
                make(kind));
   const float directivity = std::getenv("DIRECTIVITY") ? std::stof(std::getenv("DIRECTIVITY")) : 0.0f;
-  versor::scsynth::start_orbits(e, voices, directivity, waveform());
+  // stereo-fm, stereo-triangle: every voice of that waveform (through delay lines)
+  const va::Waveform wave = kind == "stereo-fm"         ? va::Waveform::fm
+                            : kind == "stereo-triangle" ? va::Waveform::triangle
+                                                        : waveform();
+  versor::scsynth::start_orbits(e, voices, directivity, wave);
   va::OfflineRenderer r(e, 60.0);
   state.ResumeTiming();
   r.render(
@@ -176,7 +181,7 @@ int main(int argc, char** argv) {
       ->ReportAggregatesOnly(true)
       ->UseRealTime()
       ->Unit(benchmark::kSecond);
-  for (const char* kind : {"stereo", "vbap8", "hoa3", "binaural"})
+  for (const char* kind : {"stereo", "vbap8", "hoa3", "binaural", "stereo-fm", "stereo-triangle"})
     benchmark::RegisterBenchmark(std::string("render/").append(kind).c_str(), bench_render, std::string(kind))
         ->Arg(voice_count)
         ->Iterations(1)
@@ -223,12 +228,14 @@ int main(int argc, char** argv) {
               build_isa, versor::ga::isa_name(isa), lanes(isa), ghz, peak);
   std::printf("%-34s %9s %9s %9s %6s %9s %9s\n", "1024 voices, 10 s at 48 kHz", "wall s", "cpu s", "target", "",
               "ns/v·smp", "of peak");
+  // bus < 0: ns per voice-sample without the share of the peak (the operation count is the retarded sine's)
   auto row = [&](const char* label, const std::string& key, double target, int bus) {
     const double w = get(rep.median, key), c = get(rep.cpu, key);
     std::printf("%-34s %9.3f %9.3f %9.3f %6s", label, w, c, target, w >= 0 && w <= target ? "ok" : "MISS");
-    if (bus > 0 && c > 0) {  // from CPU time: what the render itself took on a shared machine
+    if (bus != 0 && c > 0) {  // from CPU time: what the render itself took on a shared machine
       const double ns = c * 1e9 / voice_samples;
-      std::printf(" %9.3f %8.1f%%", ns, 100.0 * (18.0 + 2.0 * bus) / ns / peak);
+      std::printf(" %9.3f", ns);
+      if (bus > 0) std::printf(" %8.1f%%", 100.0 * (18.0 + 2.0 * bus) / ns / peak);
     }
     std::printf("\n");
   };
@@ -238,9 +245,12 @@ int main(int argc, char** argv) {
   row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, bed);
   row("binaural extra (the stage alone)", "binaural_bus/0", 0.5, 0);
   row("binaural extra, 8 moving direct", "binaural_bus/8", 0.5, 0);
+  row("stereo, FM voices (delay lines)", std::string("render/stereo-fm").append(n), 10.0, -1);
+  row("stereo, triangles (delay lines)", std::string("render/stereo-triangle").append(n), 10.0, -1);
   std::printf(
       "(medians of 3 runs; wall time is what the targets mean, CPU time shows what a shared machine\n"
-      " took from it, and gives ns per voice-sample; vbap8 has no target: 10 s would be real time)\n");
+      " took from it, and gives ns per voice-sample; vbap8 and the other waveforms have no target: 10 s would\n"
+      " be real time)\n");
   (void)bi, (void)st, (void)vb, (void)h3;
   return 0;
 }
