@@ -99,46 +99,78 @@ template <class T>
 
 // --- motors -------------------------------------------------------------------------------------------
 
-// exp(L) for a dual line L = B + n∞ of any pitch (see the header for the formula).
+// exp(L) for a dual line L = B + n∞ of any pitch (see the header for the formula). Every coefficient is
+// sin θ · x + cos θ · y, with x and y computed while sincos runs (n∥ = (n·a) a/θ², r = 1/θ):
+//     x = (0, r B, r (n − n∥), r (n·a)),   y = (1, 0, n∥, 0)
+// so after the call only one multiply and one fused multiply-add per coefficient are left, and no
+// division: r = θ · (1/θ²), the division taken beside the square root, not after it. Below the series
+// bound (θ < 1e-2) cos, sin θ/θ and (cos θ − sin θ/θ)/θ² are their series, with no call (series.hpp).
 template <class T>
 [[nodiscard]] Mot<T> mot(const Dll<T>& l) noexcept {
   const T a0 = l[2], a1 = -l[1], a2 = l[0];  // axis a = −B I₃, |a| = θ
   const T n0 = l[3], n1 = l[4], n2 = l[5];
   const T theta2 = a0 * a0 + a1 * a1 + a2 * a2;
   const T theta = std::sqrt(theta2);
-  const auto sc = detail::sin_cos(theta);                                // one call for both
-  const auto [s, q] = detail::sinc_pair(theta, theta2, sc.sin, sc.cos);  // sin θ/θ, (cos θ − sin θ/θ)/θ²
-  const T p = n0 * a0 + n1 * a1 + n2 * a2;                               // n·a
-  const T k = q * p;
-  return Mot<T>(sc.cos, s * l[0], s * l[1], s * l[2], s * n0 + k * a0, s * n1 + k * a1, s * n2 + k * a2, s * p);
+  const T p = n0 * a0 + n1 * a1 + n2 * a2;  // n·a
+  if (theta < detail::cos_minus_sinc_series_bound<T>) {
+    const T s = detail::sinc_series(theta2), k = detail::cos_minus_sinc_over_sq_series(theta2) * p;
+    return Mot<T>(detail::cos_series(theta2), s * l[0], s * l[1], s * l[2], s * n0 + k * a0, s * n1 + k * a1,
+                  s * n2 + k * a2, s * p);
+  }
+  const T inv2 = T(1) / theta2, r = theta * inv2, pa = p * inv2;
+  const T m0 = pa * a0, m1 = pa * a1, m2 = pa * a2;  // n∥
+  alignas(Mot<T>) const T x[8] = {0, r * l[0], r * l[1], r * l[2], r * (n0 - m0), r * (n1 - m1), r * (n2 - m2), r * p};
+  alignas(Mot<T>) const T y[8] = {1, 0, 0, 0, m0, m1, m2, 0};
+  const auto sc = detail::sin_cos(theta);  // one call for both
+  Mot<T> m;
+  for (std::size_t i = 0; i < 8; ++i) m.c[i] = sc.sin * x[i] + sc.cos * y[i];  // one vector FMA
+  return m;
 }
 
-// log(M): the dual line L with exp(L) = M, |B| < π (M normalised: M M̃ = 1). For a motor whose rotor part
-// is −1 (a full turn, θ = π) the plane is undefined: the log of −M (the same transformation) is returned.
+}  // namespace versor::geo::Gen
+namespace versor::geo::detail {
+// log(M) below the series bound, θ < 1e-2 (θ = 0 for sn = 0), with sn = |⟨M⟩₂|: f = (θ/sin θ)/norm and
+// k a = g b', g = k0 p (f norm) f, from the series of θ/sin θ and (cos θ − sin θ/θ)/θ² (gen.hpp's log).
+// It reads M again rather than take the coefficients log loaded: they would be kept across atan2.
 template <class T>
-[[nodiscard]] Dll<T> log(const Mot<T>& m) noexcept {
-  T sc = m[0], b12 = m[1], b13 = m[2], b23 = m[3], t0 = m[4], t1 = m[5], t2 = m[6], q = m[7];
-  const T sn = std::sqrt(b12 * b12 + b13 * b13 + b23 * b23);
+[[nodiscard]] ga::cga_t::Dll<T> motor_log_series(const ga::cga_t::Mot<T>& m, T sn, T theta) noexcept {
+  T sc = m[0], t0 = m[4], t1 = m[5], t2 = m[6], q = m[7];
+  const T b12 = m[1], b13 = m[2], b23 = m[3];
   if (sn == T(0) && sc < T(0)) {  // −(translator): use −M
     sc = -sc, t0 = -t0, t1 = -t1, t2 = -t2, q = -q;
   }
-  // θ from the rotor part; cos θ = sc and sin θ = sn are already known, so no further trigonometry
-  const T theta = detail::atan2(sn, sc);
-  const T norm = std::sqrt(sc * sc + sn * sn);  // 1 for a normalised motor; keeps sc, sn consistent
   const T theta2 = theta * theta;
-  T f, k0;  // f = (θ/sin θ)/norm = θ/sn; k0 = (cos θ − sin θ/θ)/θ² with cos θ = sc/norm, sin θ = sn/norm
-  if (theta < detail::cos_minus_sinc_series_bound<T>) {  // one branch for both series
-    f = detail::inverse_sinc_series(theta2) / norm;
-    k0 = detail::cos_minus_sinc_over_sq_series(theta2);
-  } else {
-    f = theta / sn;
-    k0 = (sc * theta - sn) / (norm * theta2 * theta);
-  }
-  const T B12 = f * b12, B13 = f * b13, B23 = f * b23;
-  const T a0 = B23, a1 = -B13, a2 = B12;
-  const T p = f * q;                // n·a
-  const T k = k0 * p * (f * norm);  // (cos θ − sin θ/θ) p / θ² · θ/sin θ
-  return Dll<T>(B12, B13, B23, f * t0 - k * a0, f * t1 - k * a1, f * t2 - k * a2);
+  const T norm = std::sqrt(sc * sc + sn * sn);
+  const T inv_sinc = inverse_sinc_series(theta2);  // θ/sin θ
+  const T f = inv_sinc / norm;
+  const T g = cos_minus_sinc_over_sq_series(theta2) * (f * q) * inv_sinc * f;
+  return ga::cga_t::Dll<T>(f * b12, f * b13, f * b23, f * t0 - g * b23, f * t1 + g * b13, f * t2 - g * b12);
+}
+}  // namespace versor::geo::detail
+namespace versor::geo::Gen {
+
+// log(M): the dual line L with exp(L) = M, |B| < π (M normalised: M M̃ = 1). For a motor whose rotor part
+// is −1 (a full turn, θ = π) the plane is undefined: the log of −M (the same transformation) is returned.
+//
+// With cos θ = sc/norm, sin θ = sn/norm (norm = √(sc² + sn²), 1 for a normalised motor), f = θ/sn and
+// b' = (b23, −b13, b12) the axis of the bivector part b, B = f b and the moment is f t − k a with
+// a = f b', p = f q, k = (cos θ − sin θ/θ)/θ² · p · θ/sin θ. Multiplied out, norm and θ³ cancel:
+//     B = θ e,   f t − k a = θ (u t − sc w) + sn w,   u = 1/sn, e = u b, w = q u² e'
+// so above the series bound every coefficient is θ x + y with x and y computed while atan2 runs, and
+// no division is left after it; norm is needed by the series only (f = (θ/sin θ)/norm there).
+template <class T>
+[[nodiscard]] Dll<T> log(const Mot<T>& m) noexcept {
+  const T sc = m[0], sn = std::sqrt(m[1] * m[1] + m[2] * m[2] + m[3] * m[3]);
+  // before the call, so that their latency hides behind it (unused, inf, when sn = 0: the series)
+  const T u = T(1) / sn, e12 = u * m[1], e13 = u * m[2], e23 = u * m[3], qu2 = m[7] * (u * u);
+  const T w0 = qu2 * e23, w1 = -qu2 * e13, w2 = qu2 * e12;
+  const T x[6] = {e12, e13, e23, u * m[4] - sc * w0, u * m[5] - sc * w1, u * m[6] - sc * w2};
+  const T y[6] = {0, 0, 0, sn * w0, sn * w1, sn * w2};
+  const T theta = sn == T(0) ? T(0) : detail::atan2(sn, sc);  // sn = 0, sc < 0: the series takes −M
+  if (theta < detail::cos_minus_sinc_series_bound<T>) return detail::motor_log_series(m, sn, theta);
+  Dll<T> l;
+  for (std::size_t i = 0; i < 6; ++i) l.c[i] = theta * x[i] + y[i];
+  return l;
 }
 
 // --- dilators -----------------------------------------------------------------------------------------

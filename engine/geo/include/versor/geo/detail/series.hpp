@@ -16,6 +16,10 @@
 // 2e-20):
 //     sinc(x)         ≈ 1 − x²/6 + x⁴/120 − x⁶/5040
 //     inverse_sinc(x) ≈ 1 + x²/6 + 7x⁴/360 + 31x⁶/15120
+// and Gen::mot takes cos x there by its series too, with no call (first omitted term x¹⁰/10! = 3e-27):
+//     cos(x)          ≈ 1 − x²/2 + x⁴/24 − x⁶/720 + x⁸/40320
+// The series multiply by their coefficients' reciprocals, rounded once at compile time (a relative
+// 1e-16 on terms under 1e-4 of the sum), rather than divide.
 #pragma once
 
 #include <cmath>
@@ -71,20 +75,17 @@ template <class T>
 // (cos x − sin x/x)/x² by its series; x2 = x².
 template <class T>
 [[nodiscard]] T cos_minus_sinc_over_sq_series(T x2) noexcept {
-  return T(-1) / T(3) + x2 / T(30) - x2 * x2 / T(840);
+  return T(-1) / T(3) + x2 * (T(1) / T(30) - x2 * (T(1) / T(840)));
 }
 
-// {sin x/x, (cos x − sin x/x)/x²} for x ≥ 0 with x2 = x², s = sin x, c = cos x: one branch.
+// sin x/x and cos x by their series at the wider bound; x2 = x².
 template <class T>
-struct SincPair {
-  T sinc, cos_minus_sinc_over_sq;
-};
+[[nodiscard]] T sinc_series(T x2) noexcept {
+  return T(1) + x2 * (T(-1) / T(6) + x2 * (T(1) / T(120) - x2 * (T(1) / T(5040))));
+}
 template <class T>
-[[nodiscard]] SincPair<T> sinc_pair(T x, T x2, T s, T c) noexcept {
-  if (x < cos_minus_sinc_series_bound<T>)
-    return {T(1) + x2 * (T(-1) / T(6) + x2 * (T(1) / T(120) - x2 / T(5040))), cos_minus_sinc_over_sq_series(x2)};
-  const T sinc = s / x;
-  return {sinc, (c - sinc) / x2};
+[[nodiscard]] T cos_series(T x2) noexcept {
+  return T(1) + x2 * (T(-1) / T(2) + x2 * (T(1) / T(24) + x2 * (T(-1) / T(720) + x2 * (T(1) / T(40320)))));
 }
 
 }  // namespace versor::geo::detail

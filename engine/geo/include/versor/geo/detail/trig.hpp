@@ -29,6 +29,19 @@ typedef struct {
 
 // sleef.h's own words, const return types and all (its CONST under GCC), so that both may be included;
 // the const on a double is ignored, and said to be.
+#ifndef Sleef_float2_DEFINED
+#define Sleef_float2_DEFINED
+typedef struct {
+  float x, y;
+} Sleef_float2;
+#endif
+#ifndef Sleef_float_2_DEFINED
+typedef struct {
+  float x, y;
+} Sleef_float_2;
+#define Sleef_float_2_DEFINED
+#endif
+
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wignored-qualifiers"
 extern "C" {
@@ -36,6 +49,10 @@ const Sleef_double_2 Sleef_sincosd1_u35purecfma(double);
 const double Sleef_atan2d1_u35purecfma(double, double);
 const Sleef_double2 Sleef_sincos_u35(double);
 const double Sleef_atan2_u35(double, double);
+const Sleef_float_2 Sleef_sincosf1_u35purecfma(float);
+const float Sleef_atan2f1_u35purecfma(float, float);
+const Sleef_float2 Sleef_sincosf_u35(float);
+const float Sleef_atan2f_u35(float, float);
 }
 #pragma GCC diagnostic pop
 
@@ -59,6 +76,15 @@ template <class T>
   return {r.x, r.y};
 }
 
+[[nodiscard]] inline SinCos<float> sin_cos(float x) noexcept {
+#if defined(__FMA__)
+  const Sleef_float_2 r = Sleef_sincosf1_u35purecfma(x);
+#else
+  const Sleef_float2 r = Sleef_sincosf_u35(x);
+#endif
+  return {r.x, r.y};
+}
+
 template <class T>
 [[nodiscard]] inline T atan2(T y, T x) noexcept {
   return std::atan2(y, x);
@@ -68,6 +94,13 @@ template <class T>
   return Sleef_atan2d1_u35purecfma(y, x);
 #else
   return Sleef_atan2_u35(y, x);
+#endif
+}
+[[nodiscard]] inline float atan2(float y, float x) noexcept {
+#if defined(__FMA__)
+  return Sleef_atan2f1_u35purecfma(y, x);
+#else
+  return Sleef_atan2f_u35(y, x);
 #endif
 }
 
