@@ -89,13 +89,22 @@ std::vector<double> angles() {
   return x;
 }
 
+// Angles at which 1/θ² nears the end of T's range and sin θ/θ, cos θ round to 1: the smallest normal
+// number, its square root, ε/4 … 4ε, and 1e-6.
+template <class T>
+std::vector<double> tiny_angles() {
+  using L = std::numeric_limits<T>;
+  return {double(L::min()), double(1e3 * L::min()), std::sqrt(double(L::min())), double(L::epsilon() / 4),
+          double(L::epsilon()), double(4 * L::epsilon()), 1e-6};
+}
+
 // Dual lines of each angle about random axes, with random moments of size up to 2.
 template <class T>
-std::vector<Dll<T>> lines(double max_angle) {
+std::vector<Dll<T>> lines(double max_angle, const std::vector<double>& thetas = angles()) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Dll<T>> v;
-  for (double theta : angles()) {
+  for (double theta : thetas) {
     if (theta > max_angle) continue;
     for (int r = 0; r < 4; ++r) {
       double a0 = u(rng), a1 = u(rng), a2 = u(rng);
@@ -108,11 +117,12 @@ std::vector<Dll<T>> lines(double max_angle) {
 }
 
 template <class T>
-void check_exp(double rotor_bound, double moment_bound) {
+void check_exp(double rotor_bound, double moment_bound, const std::vector<double>& thetas = angles()) {
   double worst_r = 0, worst_t = 0;
-  for (const auto& l : lines<T>(1e9)) {
+  for (const auto& l : lines<T>(1e9, thetas)) {
     const Mot<T> m = Gen::mot(l);
     const auto want = exp_truth(l);
+    for (std::size_t k = 0; k < 8; ++k) ASSERT_TRUE(std::isfinite(m[k])) << "exp " << l;  // max() skips NaN
     const double er = ulps<T>(m, want, 0, 4), et = ulps<T>(m, want, 4, 8);
     worst_r = std::max(worst_r, er), worst_t = std::max(worst_t, et);
     ASSERT_LE(er, rotor_bound) << "rotor part of exp " << l;
@@ -122,12 +132,13 @@ void check_exp(double rotor_bound, double moment_bound) {
   ::testing::Test::RecordProperty("worst_moment_ulp", std::to_string(worst_t));
 }
 template <class T>
-void check_log(double bivector_bound, double moment_bound) {
+void check_log(double bivector_bound, double moment_bound, const std::vector<double>& thetas = angles()) {
   double worst_b = 0, worst_n = 0;
-  for (const auto& l : lines<T>(std::numbers::pi)) {
+  for (const auto& l : lines<T>(std::numbers::pi, thetas)) {
     const Mot<T> m = Gen::mot(l);
     const Dll<T> got = Gen::log(m);
     const auto want = log_truth(m);
+    for (std::size_t k = 0; k < 6; ++k) ASSERT_TRUE(std::isfinite(got[k])) << "log " << m;
     // θ/sin θ: the factor by which the moment's products with θ/sin θ scale their inputs' roundings
     LD b2 = 0;
     for (std::size_t k = 1; k < 4; ++k) b2 += LD(m[k]) * LD(m[k]);
@@ -145,6 +156,12 @@ TEST(GenAccuracy, MotorExponentialDoubleWithinAFewUlp) { check_exp<double>(6, 16
 TEST(GenAccuracy, MotorExponentialFloatWithinAFewUlp) { check_exp<float>(6, 16); }
 TEST(GenAccuracy, MotorLogarithmDoubleWithinAFewUlp) { check_log<double>(6, 16); }
 TEST(GenAccuracy, MotorLogarithmFloatWithinAFewUlp) { check_log<float>(6, 16); }
+// The same bounds where Gen::mot raises θ to ε (no series, no branch) and Gen::log switches to its
+// series below min/ε: no infinity, no NaN, no lost digit.
+TEST(GenAccuracy, MotorExponentialOfTinyAnglesDouble) { check_exp<double>(6, 16, tiny_angles<double>()); }
+TEST(GenAccuracy, MotorExponentialOfTinyAnglesFloat) { check_exp<float>(6, 16, tiny_angles<float>()); }
+TEST(GenAccuracy, MotorLogarithmOfTinyAnglesDouble) { check_log<double>(6, 16, tiny_angles<double>()); }
+TEST(GenAccuracy, MotorLogarithmOfTinyAnglesFloat) { check_log<float>(6, 16, tiny_angles<float>()); }
 
 // The truth itself: at θ = 0.3 the long series and the direct long double formulas agree to 1e-18.
 TEST(GenAccuracy, TheLongDoubleTruthAgreesWithItself) {

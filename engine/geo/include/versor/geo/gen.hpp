@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -103,25 +104,21 @@ template <class T>
 // sin θ · x + cos θ · y, with x and y computed while sincos runs (n∥ = (n·a) a/θ², r = 1/θ):
 //     x = (0, r B, r (n − n∥), r (n·a)),   y = (1, 0, n∥, 0)
 // so after the call only one multiply and one fused multiply-add per coefficient are left, and no
-// division: r = θ · (1/θ²), the division taken beside the square root, not after it. Below the series
-// bound (θ < 1e-2) cos, sin θ/θ and (cos θ − sin θ/θ)/θ² are their series, with no call (series.hpp).
+// division: r = θ · (1/θ²), the division taken beside the square root, not after it. Nothing cancels
+// (n − n∥ is n's part across the axis), so no series is needed; only θ → 0 makes sin θ · r a 0 · ∞,
+// and θ is raised to ε there, where sin θ/θ and cos θ are 1 to the last bit: no branch.
 template <class T>
 [[nodiscard]] Mot<T> mot(const Dll<T>& l) noexcept {
   const T a0 = l[2], a1 = -l[1], a2 = l[0];  // axis a = −B I₃, |a| = θ
   const T n0 = l[3], n1 = l[4], n2 = l[5];
-  const T theta2 = a0 * a0 + a1 * a1 + a2 * a2;
-  const T theta = std::sqrt(theta2);
-  const T p = n0 * a0 + n1 * a1 + n2 * a2;  // n·a
-  if (theta < detail::cos_minus_sinc_series_bound<T>) {
-    const T s = detail::sinc_series(theta2), k = detail::cos_minus_sinc_over_sq_series(theta2) * p;
-    return Mot<T>(detail::cos_series(theta2), s * l[0], s * l[1], s * l[2], s * n0 + k * a0, s * n1 + k * a1,
-                  s * n2 + k * a2, s * p);
-  }
-  const T inv2 = T(1) / theta2, r = theta * inv2, pa = p * inv2;
-  const T m0 = pa * a0, m1 = pa * a1, m2 = pa * a2;  // n∥
+  const T theta = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2);
+  const T th = theta < std::numeric_limits<T>::epsilon() ? std::numeric_limits<T>::epsilon() : theta;
+  const T inv2 = T(1) / (th * th), r = th * inv2;
+  const T p = n0 * a0 + n1 * a1 + n2 * a2, pa = p * inv2;  // n·a; |n∥| ≤ |n| also when θ is raised
+  const T m0 = pa * a0, m1 = pa * a1, m2 = pa * a2;          // n∥
   alignas(Mot<T>) const T x[8] = {0, r * l[0], r * l[1], r * l[2], r * (n0 - m0), r * (n1 - m1), r * (n2 - m2), r * p};
   alignas(Mot<T>) const T y[8] = {1, 0, 0, 0, m0, m1, m2, 0};
-  const auto sc = detail::sin_cos(theta);  // one call for both
+  const auto sc = detail::sin_cos(th);  // one call for both
   Mot<T> m;
   for (std::size_t i = 0; i < 8; ++i) m.c[i] = sc.sin * x[i] + sc.cos * y[i];  // one vector FMA
   return m;
@@ -129,9 +126,9 @@ template <class T>
 
 }  // namespace versor::geo::Gen
 namespace versor::geo::detail {
-// log(M) below the series bound, θ < 1e-2 (θ = 0 for sn = 0), with sn = |⟨M⟩₂|: f = (θ/sin θ)/norm and
-// k a = g b', g = k0 p (f norm) f, from the series of θ/sin θ and (cos θ − sin θ/θ)/θ² (gen.hpp's log).
-// It reads M again rather than take the coefficients log loaded: they would be kept across atan2.
+// log(M) of a motor with no plane or a vanishing one (Gen::log), θ < 1e-2 (θ = 0 for sn = 0), with
+// sn = |⟨M⟩₂|: f = (θ/sin θ)/norm and k a = g b', g = k0 p (f norm) f, from the series of θ/sin θ and
+// (cos θ − sin θ/θ)/θ² (series.hpp).
 template <class T>
 [[nodiscard]] ga::cga_t::Dll<T> motor_log_series(const ga::cga_t::Mot<T>& m, T sn, T theta) noexcept {
   T sc = m[0], t0 = m[4], t1 = m[5], t2 = m[6], q = m[7];
@@ -156,18 +153,24 @@ namespace versor::geo::Gen {
 // b' = (b23, −b13, b12) the axis of the bivector part b, B = f b and the moment is f t − k a with
 // a = f b', p = f q, k = (cos θ − sin θ/θ)/θ² · p · θ/sin θ. Multiplied out, norm and θ³ cancel:
 //     B = θ e,   f t − k a = θ (u t − sc w) + sn w,   u = 1/sn, e = u b, w = q u² e'
-// so above the series bound every coefficient is θ x + y with x and y computed while atan2 runs, and
-// no division is left after it; norm is needed by the series only (f = (θ/sin θ)/norm there).
+// so every coefficient is θ x + y with x and y computed while atan2 runs, and no division is left after
+// it. Nothing is lost to cancellation at small θ: sn w and θ sc w are both of the moment's size, and
+// their difference is of the order of its rounding (the terms are the size of the result, not larger).
 template <class T>
 [[nodiscard]] Dll<T> log(const Mot<T>& m) noexcept {
   const T sc = m[0], sn = std::sqrt(m[1] * m[1] + m[2] * m[2] + m[3] * m[3]);
-  // before the call, so that their latency hides behind it (unused, inf, when sn = 0: the series)
-  const T u = T(1) / sn, e12 = u * m[1], e13 = u * m[2], e23 = u * m[3], qu2 = m[7] * (u * u);
+  // No plane, or one so small that 1/sn² would overflow: θ = sn/sc (atan2's value there) or 0, by the
+  // series; sn = 0 with sc < 0 (−(translator)) takes −M. Decided before the call, so never mispredicted
+  // on ordinary motors.
+  if (sn < std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() && (sn == T(0) || sc > T(0)))
+    return detail::motor_log_series(m, sn, sn == T(0) ? T(0) : sn / sc);
+  // before the call, so that their latency hides behind it; (q u) u rather than q u², to stay in range
+  const T u = T(1) / sn, e12 = u * m[1], e13 = u * m[2], e23 = u * m[3], qu2 = (m[7] * u) * u;
   const T w0 = qu2 * e23, w1 = -qu2 * e13, w2 = qu2 * e12;
   const T x[6] = {e12, e13, e23, u * m[4] - sc * w0, u * m[5] - sc * w1, u * m[6] - sc * w2};
   const T y[6] = {0, 0, 0, sn * w0, sn * w1, sn * w2};
-  const T theta = sn == T(0) ? T(0) : detail::atan2(sn, sc);  // sn = 0, sc < 0: the series takes −M
-  if (theta < detail::cos_minus_sinc_series_bound<T>) return detail::motor_log_series(m, sn, theta);
+  // θ from the rotor part; cos θ = sc and sin θ = sn are already known, so no further trigonometry
+  const T theta = detail::atan2(sn, sc);
   Dll<T> l;
   for (std::size_t i = 0; i < 6; ++i) l.c[i] = theta * x[i] + y[i];
   return l;

@@ -11,15 +11,12 @@
 // 8e-19; x²/6 at 1e-8 is 2e-17; x⁶/45360 at 1e-2 is 2e-17); above it the direct formula is used. The
 // overloads taking sin x and cos x are for callers that know them already (Gen::log of a motor).
 //
-// Gen::mot and Gen::log of a motor need two of these at once, so they take one branch at the wider
-// bound 1e-2 with longer series there (first omitted terms at 1e-2: x⁸/362880 = 3e-22, 127x⁸/604800 =
-// 2e-20):
-//     sinc(x)         ≈ 1 − x²/6 + x⁴/120 − x⁶/5040
+// Gen::log of a motor needs two of these at once where its plane vanishes, so it takes the wider bound
+// 1e-2 with a longer series there (first omitted term at 1e-2: 127x⁸/604800 = 2e-20):
 //     inverse_sinc(x) ≈ 1 + x²/6 + 7x⁴/360 + 31x⁶/15120
-// and Gen::mot takes cos x there by its series too, with no call (first omitted term x¹⁰/10! = 3e-27):
-//     cos(x)          ≈ 1 − x²/2 + x⁴/24 − x⁶/720 + x⁸/40320
-// The series multiply by their coefficients' reciprocals, rounded once at compile time (a relative
-// 1e-16 on terms under 1e-4 of the sum), rather than divide.
+// (Gen::mot needs none: its formula does not cancel, gen.hpp.) The wide-bound series multiply by their
+// coefficients' reciprocals, rounded once at compile time (a relative 1e-16 on terms under 1e-4 of the
+// sum), rather than divide.
 #pragma once
 
 #include <cmath>
@@ -76,16 +73,6 @@ template <class T>
 template <class T>
 [[nodiscard]] T cos_minus_sinc_over_sq_series(T x2) noexcept {
   return T(-1) / T(3) + x2 * (T(1) / T(30) - x2 * (T(1) / T(840)));
-}
-
-// sin x/x and cos x by their series at the wider bound; x2 = x².
-template <class T>
-[[nodiscard]] T sinc_series(T x2) noexcept {
-  return T(1) + x2 * (T(-1) / T(6) + x2 * (T(1) / T(120) - x2 * (T(1) / T(5040))));
-}
-template <class T>
-[[nodiscard]] T cos_series(T x2) noexcept {
-  return T(1) + x2 * (T(-1) / T(2) + x2 * (T(1) / T(24) + x2 * (T(-1) / T(720) + x2 * (T(1) / T(40320)))));
 }
 
 }  // namespace versor::geo::detail
