@@ -35,7 +35,7 @@ test: build
 # Every benchmark program, each printing its summary table; the scsynth comparison where scsynth is installed.
 bench: build
 	$(BUILD)/bench/ga_bench --summary
-	$(BUILD)/bench/geo_bench
+	$(BUILD)/bench/geo_bench --summary
 	@for b in sim_bench runtime_bench audio_bench scene_bench osc_bench oscquery_bench midi_bench show_bench; do p=$$(find $(BUILD)/bench -name $$b -type f -perm -u+x | head -1); \
 	  if [ -n "$$p" ]; then echo "== $$b"; $$p --summary || exit 1; fi; done
 	@p=$$(find $(BUILD)/bench -name scsynth_compare -type f -perm -u+x | head -1); \

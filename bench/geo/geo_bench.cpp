@@ -144,14 +144,13 @@ void print_summary(const versor::bench::Medians& rep) {
                       {"Gen::mot float", "BM_GenMotFloat", "BM_MotFloorFloat", 0},
                       {"Gen::log float", "BM_GenLogFloat", "BM_LogFloorFloat", 0}};
   std::printf("\nSummary (medians of 5 repetitions, ns per call, wall; floor = its sqrt and trig calls alone)\n");
-  std::printf("%-16s %8s %8s %8s %10s %s\n", "function", "ns", "floor", "ratio", "target", "");
+  std::printf("%-16s %8s %8s %8s %10s %s\n", "function", "ns", "floor", "/ floor", "target", "");
   for (const Row& r : rows) {
     const double ns = rep.wall(r.name), floor = rep.wall(r.floor);
     if (ns < 0 || floor <= 0) continue;
     const double target = r.fixed_ns > 0 ? std::min(r.fixed_ns, 1.2 * floor) : 1.2 * floor;
     std::printf("%-16s %8.2f %8.2f %7.2fx %7s%.2f %s\n", r.label, ns, floor, ns / floor, "<= ", target,
                 ns <= target ? "ok" : "MISSED");
-    std::printf("%s / floor = %.2f\n", r.label, ns / floor);
   }
 }
 }  // namespace
