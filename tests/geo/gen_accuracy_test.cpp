@@ -94,8 +94,13 @@ std::vector<double> angles() {
 template <class T>
 std::vector<double> tiny_angles() {
   using L = std::numeric_limits<T>;
-  return {double(L::min()), double(1e3 * L::min()), std::sqrt(double(L::min())), double(L::epsilon() / 4),
-          double(L::epsilon()), double(4 * L::epsilon()), 1e-6};
+  return {double(L::min()),
+          double(1e3 * L::min()),
+          std::sqrt(double(L::min())),
+          double(L::epsilon() / 4),
+          double(L::epsilon()),
+          double(4 * L::epsilon()),
+          1e-6};
 }
 
 // Dual lines of each angle about random axes, with random moments of size up to 2.

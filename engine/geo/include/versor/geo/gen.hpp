@@ -101,11 +101,11 @@ template <class T>
 // --- motors -------------------------------------------------------------------------------------------
 
 // exp(L) for a dual line L = B + n∞ of any pitch (see the header for the formula). Every coefficient is
-// sin θ · x + cos θ · y, with x and y computed while sincos runs (n∥ = (n·a) a/θ², r = 1/θ):
-//     x = (0, r B, r (n − n∥), r (n·a)),   y = (1, 0, n∥, 0)
+// sin θ · x + cos θ · y, with x and y computed while sincos runs (n⊥ = (n·a) a/θ², r = 1/θ):
+//     x = (0, r B, r (n − n⊥), r (n·a)),   y = (1, 0, n⊥, 0)
 // so after the call only one multiply and one fused multiply-add per coefficient are left, and no
 // division: r = θ · (1/θ²), the division taken beside the square root, not after it. Nothing cancels
-// (n − n∥ is n's part across the axis), so no series is needed; only θ → 0 makes sin θ · r a 0 · ∞,
+// (n − n⊥ = n∥ is n's part in B's plane), so no series is needed; only θ → 0 makes sin θ · r a 0 · ∞,
 // and θ is raised to ε there, where sin θ/θ and cos θ are 1 to the last bit: no branch.
 template <class T>
 [[nodiscard]] Mot<T> mot(const Dll<T>& l) noexcept {
@@ -114,8 +114,8 @@ template <class T>
   const T theta = std::sqrt(a0 * a0 + a1 * a1 + a2 * a2);
   const T th = theta < std::numeric_limits<T>::epsilon() ? std::numeric_limits<T>::epsilon() : theta;
   const T inv2 = T(1) / (th * th), r = th * inv2;
-  const T p = n0 * a0 + n1 * a1 + n2 * a2, pa = p * inv2;  // n·a; |n∥| ≤ |n| also when θ is raised
-  const T m0 = pa * a0, m1 = pa * a1, m2 = pa * a2;          // n∥
+  const T p = n0 * a0 + n1 * a1 + n2 * a2, pa = p * inv2;  // n·a; |n⊥| ≤ |n| also when θ is raised
+  const T m0 = pa * a0, m1 = pa * a1, m2 = pa * a2;        // n⊥
   alignas(Mot<T>) const T x[8] = {0, r * l[0], r * l[1], r * l[2], r * (n0 - m0), r * (n1 - m1), r * (n2 - m2), r * p};
   alignas(Mot<T>) const T y[8] = {1, 0, 0, 0, m0, m1, m2, 0};
   const auto sc = detail::sin_cos(th);  // one call for both

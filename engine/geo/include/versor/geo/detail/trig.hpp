@@ -1,9 +1,10 @@
 // The trigonometry of the garden's exponentials and logarithms (internal): sin and cos of one angle in
-// one call, and atan2. For double they are SLEEF's scalar kernels (Debian libsleef-dev), about half the
-// time of the C library's here; for float and long double they are the C library's.
+// one call, and atan2. For double and float they are SLEEF's scalar kernels (Debian libsleef-dev), about
+// 60 % of the C library's time here (float sincos excepted: 3.9 ns against 3.0, but its result comes
+// back in registers, which lets Gen::mot work beside the call, bench/geo); for long double the C library's.
 //
-//     sin_cos(x) = {sin x, cos x}   double: SLEEF u35, each within 3.5 ulp (SLEEF's stated bound)
-//     atan2(y, x)                   double: SLEEF u35, within 3.5 ulp (SLEEF's stated bound)
+//     sin_cos(x) = {sin x, cos x}   double, float: SLEEF u35, each within 3.5 ulp (SLEEF's stated bound)
+//     atan2(y, x)                   double, float: SLEEF u35, within 3.5 ulp (SLEEF's stated bound)
 //
 // The u35 kernels rather than the 1-ulp u10 ones: u10 sincos costs Gen::mot 4–5 ns more (bench/geo) and
 // u10 atan2 is slower than the C library's. The FMA kernels (…purecfma) are taken when the build
