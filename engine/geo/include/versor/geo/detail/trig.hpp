@@ -1,9 +1,10 @@
 // The trigonometry of the garden's exponentials and logarithms (internal): sin and cos of one angle in
-// one call, and atan2. For double they are SLEEF's scalar kernels (Debian libsleef-dev), about half the
-// time of the C library's here; for float and long double they are the C library's.
+// one call, and atan2. For double and float they are SLEEF's scalar kernels (Debian libsleef-dev), about
+// 60 % of the C library's time here (float sincos excepted: 3.9 ns against 3.0, but its result comes
+// back in registers, which lets Gen::mot work beside the call, bench/geo); for long double the C library's.
 //
-//     sin_cos(x) = {sin x, cos x}   double: SLEEF u35, each within 3.5 ulp (SLEEF's stated bound)
-//     atan2(y, x)                   double: SLEEF u35, within 3.5 ulp (SLEEF's stated bound)
+//     sin_cos(x) = {sin x, cos x}   double, float: SLEEF u35, each within 3.5 ulp (SLEEF's stated bound)
+//     atan2(y, x)                   double, float: SLEEF u35, within 3.5 ulp (SLEEF's stated bound)
 //
 // The u35 kernels rather than the 1-ulp u10 ones: u10 sincos costs Gen::mot 4–5 ns more (bench/geo) and
 // u10 atan2 is slower than the C library's. The FMA kernels (…purecfma) are taken when the build
@@ -29,6 +30,19 @@ typedef struct {
 
 // sleef.h's own words, const return types and all (its CONST under GCC), so that both may be included;
 // the const on a double is ignored, and said to be.
+#ifndef Sleef_float2_DEFINED
+#define Sleef_float2_DEFINED
+typedef struct {
+  float x, y;
+} Sleef_float2;
+#endif
+#ifndef Sleef_float_2_DEFINED
+typedef struct {
+  float x, y;
+} Sleef_float_2;
+#define Sleef_float_2_DEFINED
+#endif
+
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wignored-qualifiers"
 extern "C" {
@@ -36,6 +50,10 @@ const Sleef_double_2 Sleef_sincosd1_u35purecfma(double);
 const double Sleef_atan2d1_u35purecfma(double, double);
 const Sleef_double2 Sleef_sincos_u35(double);
 const double Sleef_atan2_u35(double, double);
+const Sleef_float_2 Sleef_sincosf1_u35purecfma(float);
+const float Sleef_atan2f1_u35purecfma(float, float);
+const Sleef_float2 Sleef_sincosf_u35(float);
+const float Sleef_atan2f_u35(float, float);
 }
 #pragma GCC diagnostic pop
 
@@ -59,6 +77,15 @@ template <class T>
   return {r.x, r.y};
 }
 
+[[nodiscard]] inline SinCos<float> sin_cos(float x) noexcept {
+#if defined(__FMA__)
+  const Sleef_float_2 r = Sleef_sincosf1_u35purecfma(x);
+#else
+  const Sleef_float2 r = Sleef_sincosf_u35(x);
+#endif
+  return {r.x, r.y};
+}
+
 template <class T>
 [[nodiscard]] inline T atan2(T y, T x) noexcept {
   return std::atan2(y, x);
@@ -68,6 +95,13 @@ template <class T>
   return Sleef_atan2d1_u35purecfma(y, x);
 #else
   return Sleef_atan2_u35(y, x);
+#endif
+}
+[[nodiscard]] inline float atan2(float y, float x) noexcept {
+#if defined(__FMA__)
+  return Sleef_atan2f1_u35purecfma(y, x);
+#else
+  return Sleef_atan2f_u35(y, x);
 #endif
 }
 
