@@ -10,14 +10,14 @@ find_package(Threads REQUIRED)
 
 # DSP units are header-only (one per header); the set-up heavy parts and the library glue are here.
 add_library(versor_audio STATIC
-  src/rt_guard.cpp src/engine.cpp src/engine_grouped.cpp src/emission_geometry.cpp src/kernels.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
+  src/rt_guard.cpp src/engine.cpp src/engine_grouped.cpp src/kernels.cpp src/vbap.cpp src/ambisonics.cpp src/binaural.cpp src/layout.cpp src/channels.cpp
   src/sound_file.cpp src/offline.cpp src/recorder.cpp src/device.cpp
   src/sphere_versor.cpp src/field_matrix.cpp src/t_designs.cpp src/field.cpp)
 add_library(versor::audio ALIAS versor_audio)
 # No floating-point traps are ever enabled here, and GCC only if-converts (and so vectorises) a loop
 # with conditional stores around the sine (EmissionHistory::render) when it may assume that; nor is
 # errno read after a square root, and only without it does a loop of std::sqrt vectorise
-# (emission_geometry.hpp). Neither changes a result.
+# (emission_geometry.cpp). Neither changes a result.
 target_compile_options(versor_audio PRIVATE -fno-trapping-math -fno-math-errno)
 # The per-sample loops (src/kernels.hpp), compiled once per instruction set into the namespace the
 # engine's table names; their -march comes after the project's own (-march=native when asked), so it
@@ -28,7 +28,7 @@ set(VERSOR_AUDIO_MARCH_avx2 -march=x86-64-v3)
 set(VERSOR_AUDIO_MARCH_scalar -march=x86-64)
 foreach(isa ${VERSOR_AUDIO_ISAS})
   add_library(versor_audio_${isa} OBJECT src/emission_render.cpp src/voice_render.cpp src/delay_render.cpp
-              src/voice_mix.cpp)
+              src/voice_mix.cpp src/emission_geometry.cpp)
   target_compile_options(versor_audio_${isa} PRIVATE ${VERSOR_AUDIO_MARCH_${isa}} -fno-trapping-math -fno-math-errno)
   target_compile_definitions(versor_audio_${isa} PRIVATE VERSOR_AUDIO_ISA_NS=isa_${isa})
   target_include_directories(versor_audio_${isa} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,10 +1,24 @@
-// The emission geometry across voices (emission_geometry.hpp has the formula).
+// Where and when the sound heard now left each source (docs/audio.md, Per-source path): for the
+// source at p moving at v (the snapshot's velocity), τ solves c τ = |p − v τ|,
+//   τ = d / (u·v + √((u·v)² + c² − |v|²)),  d = |p|, u = p/d,
+// the closing speed in the denominator kept ≥ c/2 and τ ≤ the longest delay; then the emission
+// position p_e = p − v τ gives d_e = |p_e| and u_e = p_e/d_e ((1, 0, 0) at the listener). Written as
+// a loop over arrays so that the grouped voice loop runs it across voices
+// (square roots and divisions round alike in vector and scalar form, and the per-voice loop calls
+// it for one voice, so both get the same bits).
+// kernels.hpp's emission_geometry: positions p and velocities v in, per voice k: directions
+// u_e, distances d_e and delays τ (samples) out; delay 0 (no propagation delay): τ = 0 and p_e = p. Out of
+// line, so that the per-voice loop's one voice runs the very instructions of the loop's remainder
+// (inlined into another function GCC may fuse a different product). Plain pointer parameters: with them
+// in a struct GCC does not vectorise the loop, nor with a bool for `delay`.
+// Compiled once per instruction set as emission_render.cpp is (kernels.hpp): on SSE2 alone the loop
+// took a tenth of a portable build's render.
 #include <algorithm>
 #include <cmath>
 
-#include "emission_geometry.hpp"
+#include "kernels.hpp"
 
-namespace versor::audio::detail {
+namespace versor::audio::detail::VERSOR_AUDIO_ISA_NS {
 
 void emission_geometry(const float* __restrict px, const float* __restrict py, const float* __restrict pz,
                        const float* __restrict vx, const float* __restrict vy, const float* __restrict vz,
@@ -33,4 +47,4 @@ void emission_geometry(const float* __restrict px, const float* __restrict py, c
   }
 }
 
-}  // namespace versor::audio::detail
+}  // namespace versor::audio::detail::VERSOR_AUDIO_ISA_NS

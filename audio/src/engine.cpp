@@ -8,7 +8,6 @@
 #include <versor/audio/field.hpp>
 #include <versor/audio/rt_guard.hpp>
 
-#include "emission_geometry.hpp"
 #include "kernels.hpp"
 #include "retarded_block.hpp"
 
@@ -318,7 +317,7 @@ void Engine::render(int offset, int n) noexcept {
     const Vec p = tr.at(t_last);
     const float px = p[0], py = p[1], pz = p[2], vx = tr.velocity[0], vy = tr.velocity[1], vz = tr.velocity[2];
     float ux, uy, uz, d, tau;
-    detail::emission_geometry(&px, &py, &pz, &vx, &vy, &vz, &ux, &uy, &uz, &d, &tau, 1, config_.propagation_delay ? 1 : 0,
+    kernels_->emission_geometry(&px, &py, &pz, &vx, &vy, &vz, &ux, &uy, &uz, &d, &tau, 1, config_.propagation_delay ? 1 : 0,
                               c_sound, max_delay_s, fs);
     const Vec u(ux, uy, uz);
     if (s.direct >= 0) {  // on its direct slot's channel (the spatialiser told where), λ of it

@@ -2,7 +2,7 @@
 // so the per-block work of each voice is not one long chain of dependent divisions and square roots
 // between two loops over samples:
 //   1. the emission geometry of every voice (τ, d, u): positions gathered into arrays, then one
-//      loop across them that vectorises (emission_geometry.hpp);
+//      loop across them that vectorises (emission_geometry.cpp);
 //   2. every voice's gains in one call (Spatialiser::gains_batch, vectorised across voices), then
 //      the direct-slot share, the distance law and directivity;
 //   3. the signals, a group of voices at a time, into rows, mixed into the bus together
@@ -12,7 +12,6 @@
 #include <cmath>
 #include <versor/audio/engine.hpp>
 
-#include "emission_geometry.hpp"
 #include "kernels.hpp"
 #include "retarded_block.hpp"
 
@@ -49,7 +48,7 @@ void Engine::render_grouped(int offset, int n) noexcept {
     vx_[i] = tr.velocity[0], vy_[i] = tr.velocity[1], vz_[i] = tr.velocity[2];
     spread_[i] = s.spread, hints_[i] = s.hint;
   }
-  detail::emission_geometry(px_.data(), py_.data(), pz_.data(), vx_.data(), vy_.data(), vz_.data(), ux_.data(),
+  kernels_->emission_geometry(px_.data(), py_.data(), pz_.data(), vx_.data(), vy_.data(), vz_.data(), ux_.data(),
                             uy_.data(), uz_.data(), dist_.data(), tau_.data(), count, config_.propagation_delay ? 1 : 0,
                             c_sound, max_delay_s, fs);
   // 2. Gains.

@@ -1,9 +1,12 @@
 // The per-sample loops on every instruction set this CPU has (EngineConfig::isa; audio/src/kernels.hpp):
 // a scene of moving voices of every waveform through stereo, HOA-3 and binaural, rendered on each path.
 // AVX2 and AVX-512 compute the same products in the same order with the same fused multiply-adds, so
-// they give the same bytes; the baseline x86-64 path (SSE2) has no FMA, so its roundings differ: it is
-// held to 2e-6 of the peak, −114 dB (measured: 3.7e-7 of it in all three, a float ulp or two). Each path
-// against the analytic solution: retarded_test.cpp, Retarded.EveryInstructionSetHearsThePassingSourceSo.
+// they give the same bytes; the baseline x86-64 path (SSE2) has no FMA, so its roundings differ, most in
+// the delay τ (emission_geometry): its float resolution at the longest delay, 0.07 s = 3,360 samples, is
+// 2.4e-4 samples, which moves a voice of f ≤ 455 Hz (this scene's) by 2π f δτ/fs ≤ 1.4e-5 rad. The
+// path is held to 5e-5 of the peak, −86 dB (measured: 1.5e-5 of it in all three; 3.7e-7 while the
+// geometry was not among the per-instruction-set loops). Each path against the analytic solution:
+// retarded_test.cpp, Retarded.EveryInstructionSetHearsThePassingSourceSo.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,7 +91,7 @@ TEST_P(EveryPath, SoundsTheSame) {
     ASSERT_EQ(out.size(), scalar.size());
     float diff = 0;
     for (std::size_t i = 0; i < out.size(); ++i) diff = std::max(diff, std::fabs(out[i] - scalar[i]));
-    EXPECT_LE(diff, 2e-6f * peak) << versor::ga::isa_name(isa) << " against scalar, peak " << peak;
+    EXPECT_LE(diff, 5e-5f * peak) << versor::ga::isa_name(isa) << " against scalar, peak " << peak;
     if (vector_path.empty()) {
       vector_path = out;
     } else {
