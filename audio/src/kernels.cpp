@@ -5,15 +5,12 @@
 namespace versor::audio {
 namespace detail {
 namespace {
-constexpr Kernels avx512{ga::Isa::avx512, isa_avx512::render_emission, isa_avx512::mix_rows,
-                          isa_avx512::render_voice, isa_avx512::render_delay,
-                          isa_avx512::emission_geometry};
-constexpr Kernels avx2{ga::Isa::avx2, isa_avx2::render_emission, isa_avx2::mix_rows,
-                          isa_avx2::render_voice, isa_avx2::render_delay,
-                          isa_avx2::emission_geometry};
-constexpr Kernels scalar{ga::Isa::scalar, isa_scalar::render_emission, isa_scalar::mix_rows,
-                          isa_scalar::render_voice, isa_scalar::render_delay,
-                          isa_scalar::emission_geometry};
+constexpr Kernels avx512{ga::Isa::avx512,          isa_avx512::render_emission, isa_avx512::mix_rows,
+                         isa_avx512::render_voice, isa_avx512::render_delay,    isa_avx512::emission_geometry};
+constexpr Kernels avx2{ga::Isa::avx2,          isa_avx2::render_emission, isa_avx2::mix_rows,
+                       isa_avx2::render_voice, isa_avx2::render_delay,    isa_avx2::emission_geometry};
+constexpr Kernels scalar{ga::Isa::scalar,          isa_scalar::render_emission, isa_scalar::mix_rows,
+                         isa_scalar::render_voice, isa_scalar::render_delay,    isa_scalar::emission_geometry};
 }  // namespace
 
 const Kernels& kernels_for(ga::Isa isa) noexcept {

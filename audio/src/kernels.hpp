@@ -29,16 +29,16 @@
 
 namespace versor::audio::detail {
 
-#define VERSOR_AUDIO_KERNELS                                                                                      \
-  bool render_emission(const EmissionHistory& h, float* __restrict out, std::int64_t now, int n, float tau0,   \
-                       float tau1) noexcept;                                                                      \
-  void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int rows, const float* g0,          \
-                const float* dg, int n) noexcept;                                                                 \
-  void render_voice(Voice& v, float* out, int n) noexcept;                                                    \
-  void render_delay(DelayLine& d, const float* in, float* out, int n, float d0, float d1) noexcept;            \
-  void emission_geometry(const float* px, const float* py, const float* pz, const float* vx, const float* vy,   \
-                         const float* vz, float* ux, float* uy, float* uz, float* d, float* tau, int count,     \
-                         int delay, float c, float max_delay_s, float fs) noexcept;
+#define VERSOR_AUDIO_KERNELS                                                                                           \
+  bool render_emission(const EmissionHistory& h, float* __restrict out, std::int64_t now, int n, float tau0,           \
+                       float tau1) noexcept;                                                                           \
+  void mix_rows(float* const* bus, int nb, const float* sig, int sig_stride, int rows, const float* g0,                \
+                const float* dg, int n) noexcept;                                                                      \
+  void render_voice(Voice& v, float* out, int n) noexcept;                                                             \
+  void render_delay(DelayLine& d, const float* in, float* out, int n, float d0, float d1) noexcept;                    \
+  void emission_geometry(const float* px, const float* py, const float* pz, const float* vx, const float* vy,          \
+                         const float* vz, float* ux, float* uy, float* uz, float* d, float* tau, int count, int delay, \
+                         float c, float max_delay_s, float fs) noexcept;
 namespace isa_avx512 {
 VERSOR_AUDIO_KERNELS
 }

@@ -12,8 +12,8 @@
 namespace versor::audio::detail {
 
 // False when a sample came out non-finite.
-inline bool render_retarded(const Kernels& kernels, EmissionHistory& history, int& tail, Voice& voice, float* out, std::int64_t start, int n,
-                            float tau0, float tau1) noexcept {
+inline bool render_retarded(const Kernels& kernels, EmissionHistory& history, int& tail, Voice& voice, float* out,
+                            std::int64_t start, int n, float tau0, float tau1) noexcept {
   EmittedBlock blk;
   blk.start = start;
   blk.length = n;

@@ -81,7 +81,7 @@ TEST_P(EveryPath, SoundsTheSame) {
   const auto scalar = render(GetParam(), Isa::scalar);
   float peak = 0;
   for (float x : scalar) peak = std::max(peak, std::fabs(x));
-  EXPECT_GT(peak, 0.01f);  // the scene sounds
+  EXPECT_GT(peak, 0.01f);          // the scene sounds
   std::vector<float> vector_path;  // the first of AVX2, AVX-512 this CPU has
   int paths = 0;
   for (Isa isa : {Isa::avx2, Isa::avx512}) {
@@ -95,8 +95,7 @@ TEST_P(EveryPath, SoundsTheSame) {
     if (vector_path.empty()) {
       vector_path = out;
     } else {
-      EXPECT_EQ(std::memcmp(out.data(), vector_path.data(), out.size() * sizeof(float)), 0)
-          << "avx512 and avx2 differ";
+      EXPECT_EQ(std::memcmp(out.data(), vector_path.data(), out.size() * sizeof(float)), 0) << "avx512 and avx2 differ";
     }
   }
   if (paths == 0) GTEST_SKIP() << "this CPU has neither AVX2 nor AVX-512: the scalar path alone ran";

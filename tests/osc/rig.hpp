@@ -25,7 +25,8 @@ struct SessionRig {
   explicit SessionRig(const std::string& patch = tone_patch, int queue_capacity = 1 << 14, Timetag at = origin)
       : queue(queue_capacity) {
     session = std::make_unique<Session>(SessionOptions{.patch = patch, .watch = false}, queue, outbox, shared);
-    dispatcher = std::make_unique<Dispatcher>(session->engine(), 1, queue, outbox, shared, AudioClock::fixed(at, 48000));
+    dispatcher =
+        std::make_unique<Dispatcher>(session->engine(), 1, queue, outbox, shared, AudioClock::fixed(at, 48000));
     dispatcher->set_space(session->space());
     session->on_space = [this](std::shared_ptr<const AddressSpace> s) { dispatcher->set_space(std::move(s)); };
   }

@@ -30,9 +30,7 @@ Isa choose() noexcept {
 }
 }  // namespace
 
-const char* isa_name(Isa isa) noexcept {
-  return isa == Isa::avx512 ? "avx512" : isa == Isa::avx2 ? "avx2" : "scalar";
-}
+const char* isa_name(Isa isa) noexcept { return isa == Isa::avx512 ? "avx512" : isa == Isa::avx2 ? "avx2" : "scalar"; }
 std::optional<Isa> parse_isa(std::string_view s) noexcept {
   if (s == "scalar") return Isa::scalar;
   if (s == "avx2") return Isa::avx2;

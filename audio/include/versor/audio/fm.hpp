@@ -41,7 +41,8 @@ class Fm2 {
     for (int i = 0; i < n; ++i) {
       const double fi = i, advance = fi * inc0 + 0.5 * fi * (fi - 1.0) * dinc;
       const double c = c0 + advance, m = m0 + ratio * advance;
-      out[i] = sin_turns(static_cast<float>(c - floor_small(c)) + k * sin_turns(static_cast<float>(m - floor_small(m))));
+      out[i] =
+          sin_turns(static_cast<float>(c - floor_small(c)) + k * sin_turns(static_cast<float>(m - floor_small(m))));
     }
     const double nd = n, advance = nd * inc0 + 0.5 * nd * (nd - 1.0) * dinc;
     carrier_ = c0 + advance;

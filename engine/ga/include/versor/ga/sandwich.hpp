@@ -275,22 +275,30 @@ template <Multivector X, Multivector V>
   return r;
 }
 #else
+// Without AVX the same factoring in scalars: Q's entries and τ from the motor alone, then y − 2wτ = Q x − 2wτ
+// (three products deep per coordinate), so in a chain of motions only that part waits on the point.
 template <Multivector X, Multivector V>
 [[nodiscard]] VERSOR_INLINE X motor_on_point(const X& p, const V& m) noexcept {
   using T = typename X::value_type;
   const T s = m.c[0], q = m.c[7], w = p.c[3], h = p.c[4];
   const T b0 = m.c[3], b1 = -m.c[2], b2 = m.c[1];  // β
   const T t0 = m.c[4], t1 = m.c[5], t2 = m.c[6];
-  const T x0 = p.c[0], x1 = p.c[1], x2 = p.c[2];
-  const T w0 = x1 * b2 - x2 * b1, w1 = x2 * b0 - x0 * b2, w2 = x0 * b1 - x1 * b0;  // x × β
-  const T y0 = x0 + T(2) * (s * w0 + (w1 * b2 - w2 * b1));
-  const T y1 = x1 + T(2) * (s * w1 + (w2 * b0 - w0 * b2));
-  const T y2 = x2 + T(2) * (s * w2 + (w0 * b1 - w1 * b0));
   const T u0 = s * t0 + (t1 * b2 - t2 * b1) + q * b0;  // τ
   const T u1 = s * t1 + (t2 * b0 - t0 * b2) + q * b1;
   const T u2 = s * t2 + (t0 * b1 - t1 * b0) + q * b2;
-  const T ty = u0 * y0 + u1 * y1 + u2 * y2, tt = u0 * u0 + u1 * u1 + u2 * u2;
-  return X(y0 - T(2) * w * u0, y1 - T(2) * w * u1, y2 - T(2) * w * u2, w, h - T(2) * ty + T(2) * w * tt);
+  // Q e_j = k e_j + 2s (e_j × β) + 2 β_j β, k = 2s² − 1
+  const T k = T(2) * s * s - T(1), s0 = T(2) * s * b0, s1 = T(2) * s * b1, s2 = T(2) * s * b2;
+  const T d0 = T(2) * b0, d1 = T(2) * b1, d2 = T(2) * b2;
+  const T q00 = d0 * b0 + k, q01 = d1 * b0 + s2, q02 = d2 * b0 - s1;
+  const T q10 = d0 * b1 - s2, q11 = d1 * b1 + k, q12 = d2 * b1 + s0;
+  const T q20 = d0 * b2 + s1, q21 = d1 * b2 - s0, q22 = d2 * b2 + k;
+  const T x0 = p.c[0], x1 = p.c[1], x2 = p.c[2];
+  const T y0 = (x0 * q00 - T(2) * w * u0) + (x1 * q01 + x2 * q02);  // y − 2wτ, as the four-lane form
+  const T y1 = (x0 * q10 - T(2) * w * u1) + (x1 * q11 + x2 * q12);
+  const T y2 = (x0 * q20 - T(2) * w * u2) + (x1 * q21 + x2 * q22);
+  // h − 2τ·y + 2w|τ|² = h − 2τ·(y − 2wτ + wτ)
+  const T ty = u0 * (y0 + w * u0) + u1 * (y1 + w * u1) + u2 * (y2 + w * u2);
+  return X(y0, y1, y2, w, h - T(2) * ty);
 }
 #endif
 }  // namespace detail
