@@ -67,7 +67,7 @@ struct EngineConfig {
   std::optional<ga::Isa> isa{};
 };
 
-// Throws std::invalid_argument with one clear message for an unsupported rate or block size.
+// Throws std::invalid_argument with one clear message for an unsupported rate, block size or instruction set.
 void validate(const EngineConfig& config);
 
 class Engine {
