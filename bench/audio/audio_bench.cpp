@@ -63,10 +63,13 @@ va::Layout octagon() {
   return l;
 }
 
+// BED_ORDER: the Ambisonic order of the hoa3 row and of binaural's bed.
+int bed_order() { return std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3; }
+
 std::unique_ptr<va::Spatialiser> make(const std::string& kind) {
   if (kind.starts_with("stereo")) return std::make_unique<va::StereoPanner>();
   if (kind == "vbap8") return std::make_unique<va::Vbap>(octagon());
-  const int order = std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3;
+  const int order = bed_order();
   if (kind == "hoa3") return std::make_unique<va::AmbisonicEncoder>(order);
   return std::make_unique<va::BinauralRenderer>(order, va::BinauralRenderer::default_sofa_path(), sample_rate, 128);
 }
@@ -221,8 +224,11 @@ int main(int argc, char** argv) {
   const double ghz = benchmark::CPUInfo::Get().cycles_per_second / 1e9;
   const auto isa = versor::ga::chosen_isa();  // the engines' (EngineConfig::isa unset)
   const double peak = ghz * 2 * lanes(isa);  // FMA-slot operations per ns
-  const int bed_order = std::getenv("BED_ORDER") ? std::atoi(std::getenv("BED_ORDER")) : 3;
-  const int bed = (bed_order + 1) * (bed_order + 1);
+  const int bed = (bed_order() + 1) * (bed_order() + 1);
+  char hoa_label[40];  // the bed's order and channels when BED_ORDER moves them
+  std::snprintf(hoa_label, sizeof hoa_label, "hoa%d (%d channels)", bed_order(), bed);
+  char binaural_label[40];
+  std::snprintf(binaural_label, sizeof binaural_label, "binaural: hoa%d + binaural", bed_order());
   std::printf("\n%s, per-sample loops on %s (%d float lanes; VERSOR_ISA to choose), %.2f GHz: FMA peak %.0f "
               "operations/ns\n",
               build_isa, versor::ga::isa_name(isa), lanes(isa), ghz, peak);
@@ -241,8 +247,8 @@ int main(int argc, char** argv) {
   };
   row("stereo", std::string("render/stereo").append(n), 0.4, 2);
   row("vbap8 (octagon)", std::string("render/vbap8").append(n), 10.0, 8);
-  row("hoa3 (16 channels)", std::string("render/hoa3").append(n), 0.7, bed);
-  row("binaural: hoa3 + binaural", std::string("render/binaural").append(n), 0.45, bed);
+  row(hoa_label, std::string("render/hoa3").append(n), 0.7, bed);
+  row(binaural_label, std::string("render/binaural").append(n), 0.45, bed);
   row("binaural extra (the stage alone)", "binaural_bus/0", 0.5, 0);
   row("binaural extra, 8 moving direct", "binaural_bus/8", 0.5, 0);
   row("stereo, FM voices (delay lines)", std::string("render/stereo-fm").append(n), 10.0, -1);
